@@ -1,0 +1,1 @@
+"""Linear wave theory (numpy/scipy only)."""
