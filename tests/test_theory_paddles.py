@@ -39,10 +39,8 @@ def test_transfer_function_limits():
     # the bottom-hinged flap approaches 2 as 2 (1 - 1/kh) in deep water
     for kh in (50.0, 500.0):
         assert flap_height_to_stroke(kh) == pytest.approx(2 * (1 - 1 / kh), rel=1e-12)
-    # a hinge near the surface leaves the piston-like profile only above it: less wave than a piston
-    assert flap_height_to_stroke(1.0, 0.5) < piston_height_to_stroke(1.0)
-    # ... and more than the bottom-hinged flap, whose profile is smaller everywhere
-    assert flap_height_to_stroke(1.0, 0.5) > flap_height_to_stroke(1.0, 0.0)
+    # at a fixed stroke at the surface a raised hinge gives a profile (z - l)/(1 - l) <= z everywhere: less wave
+    assert flap_height_to_stroke(1.0, 0.5) < flap_height_to_stroke(1.0, 0.0) < piston_height_to_stroke(1.0)
 
 
 @pytest.mark.parametrize("paddle", ["piston", "flap"])
@@ -95,8 +93,8 @@ def test_near_field_conserves_mass(paddle, hinge, mean_profile):
     imag, _ = quad(lambda x: eta(x).imag, 0, X, limit=400, points=[1e-3, 1e-2, 0.1], epsrel=1e-11)
     flux_in = -1j * omega * (stroke / 2) * h * mean_profile
     balance = -1j * omega * (real + 1j * imag) + omega / k * eta(X)
-    # measured: relative mismatch 1e-6 .. 1e-5 (truncated series and quadrature)
-    assert balance == pytest.approx(flux_in, rel=1e-4)
+    # measured: relative mismatch ~5e-12 (truncated series and quadrature)
+    assert balance == pytest.approx(flux_in, rel=1e-9)
 
 
 @pytest.mark.parametrize("call, name", [

@@ -50,7 +50,8 @@ def flap_height_to_stroke(kh, hinge_height=0.0):
     ``hinge_height`` above the bottom given as a FRACTION of the water depth (0 = bottom-hinged, must be < 1;
     convert metres with hinge_metres / h). S is the full stroke at the still-water level, H the far-field
     wave height. Bottom-hinged: H/S = 4 sinh kh (kh sinh kh - cosh kh + 1) / (kh (sinh 2kh + 2kh)), tending to
-    kh/2 in shallow and 2 in deep water; a raised hinge moves towards the piston's curve."""
+    kh/2 in shallow and 2 in deep water. At a fixed stroke at the surface a raised hinge gives a smaller
+    profile everywhere, hence a smaller H/S."""
     kh = real_array("kh", kh, positive=True)
     hinge = _check_hinge(hinge_height)
     kh, hinge = broadcast(kh=kh, hinge_height=hinge)
