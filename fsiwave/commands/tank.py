@@ -1,0 +1,92 @@
+"""``fsiwave tank``: run an SPH wave tank from a TOML scene and print a short summary.
+
+With no arguments it runs the built-in default 2D pedal tank (:data:`DEFAULT_TANK_TOML`), sized to
+finish in about two minutes on two cores. ``--config FILE.toml`` replaces the built-in scene (keys
+it does not set take the documented defaults), ``--set section.key=value`` (repeatable, value parsed
+as TOML) overrides last, ``--out`` names the run file, ``--plot`` writes PNG figures next to it,
+``--quiet`` prints nothing but errors. A bad key or value exits with code 2, a message naming the
+key, and no output file.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+DEFAULT_TANK_TOML = """\
+# Built-in default: a 2D pedal tank one wavelength long, h/λ = 0.1, deep-water orbit design.
+[tank]
+kind = "pedal"
+dim = 2
+depth = 0.2
+length = 2.0
+
+[wave]
+wavelength = 2.0
+amplitude = 0.02
+mode = "deep-water"
+ramp_periods = 2.0
+
+[sph]
+dx = 0.02
+
+[run]
+periods = 8.0
+
+[output]
+file = "run.h5"
+probes_x = [0.25, 0.75, 1.25, 1.75]
+fit_periods = 3.0
+"""
+
+
+def add_arguments(parser):
+    """Register the options of ``fsiwave tank``."""
+    parser.add_argument("--config", metavar="FILE.toml", help="scene file (default: the built-in 2D pedal tank)")
+    parser.add_argument("--set", dest="overrides", metavar="SECTION.KEY=VALUE", action="append", default=[],
+                        help="override one key (value parsed as TOML); repeatable, applied last")
+    parser.add_argument("--out", metavar="FILE.h5", help="run file to write (default: output.file)")
+    parser.add_argument("--plot", action="store_true",
+                        help="write PNGs of the surface elevation history and a particle snapshot next to the run file")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+
+
+def load(args):
+    """The validated Config of the command line (built-in default, file, --out, then --set overrides)."""
+    from fsiwave.scenes.config import load_config
+
+    overrides = list(args.overrides)
+    if args.out:
+        overrides.insert(0, f"output.file={_quote(args.out)}")
+    if args.config:
+        return load_config(args.config, overrides)
+    return load_config(text=DEFAULT_TANK_TOML, overrides=overrides)
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def run(args) -> int:
+    """Run the tank of the command line; return the exit code (0 on success)."""
+    from fsiwave.scenes import build_scene
+    from fsiwave.simulation import Simulation
+
+    config = load(args)
+    out_path = Path(config.output.file)
+    if not out_path.parent.exists():
+        raise ValueError(f"output.file: directory {str(out_path.parent)!r} does not exist")
+    scene = build_scene(config)
+    if not args.quiet:
+        print(scene.summary(), file=sys.stderr)
+    result = Simulation(scene, out_path=out_path, progress=not args.quiet).run()
+    if not args.quiet:
+        print(result.summary())
+    if args.plot:
+        from fsiwave.analysis.tank_plots import plot_run
+
+        paths = plot_run(out_path)
+        if not args.quiet:
+            for path in paths:
+                print(f"plot: {path}")
+    return 0

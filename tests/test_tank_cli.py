@@ -1,0 +1,61 @@
+"""``fsiwave tank``: bad input exits with code 2, names the key, and leaves no output file."""
+
+import subprocess
+import sys
+
+import pytest
+
+from fsiwave.cli import main
+from fsiwave.commands.tank import DEFAULT_TANK_TOML
+from fsiwave.scenes.config import load_config
+
+
+@pytest.mark.parametrize("args, key", [
+    (["--set", "wave.wavelength=-1"], "wave.wavelength: must be > 0, got -1"),
+    (["--set", "tank.colour=red"], "tank.colour: unknown key"),
+    (["--set", "tank.dim='two'"], "tank.dim: expected an integer"),
+    (["--set", "depth=0.1"], "--set 'depth=0.1': expected section.key=value"),
+    (["--set", "tank.length=3.0"], "tank.length: a pedal tank must hold an integer number of wavelengths"),
+    (["--set", "output.probes_x=[5.0]"], "output.probes_x[0]"),
+])
+def test_bad_input_exits_2_naming_the_key_and_writes_nothing(tmp_path, capsys, args, key):
+    out = tmp_path / "run.h5"
+    assert main(["tank", "--quiet", "--out", str(out), *args]) == 2
+    err = capsys.readouterr().err
+    assert "error:" in err and key in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_config_file_exits_2(tmp_path, capsys):
+    scene = tmp_path / "scene.toml"
+    scene.write_text("[wave]\nmode = 'shallow'\n")
+    assert main(["tank", "--config", str(scene), "--out", str(tmp_path / "run.h5")]) == 2
+    assert "wave.mode: must be one of" in capsys.readouterr().err
+    assert main(["tank", "--config", str(tmp_path / "missing.toml")]) == 2
+    assert "not found" in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene.toml"]
+
+
+def test_missing_output_directory_exits_2(tmp_path, capsys):
+    assert main(["tank", "--quiet", "--out", str(tmp_path / "no" / "run.h5")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_output_suffix_exits_2(tmp_path, capsys):
+    assert main(["tank", "--quiet", "--out", str(tmp_path / "run.txt")]) == 2
+    assert "output.file: must end in .h5" in capsys.readouterr().err
+
+
+def test_exit_code_2_from_a_fresh_process(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "fsiwave.cli", "tank", "--set", "sph.dx=0", "--out",
+                           str(tmp_path / "run.h5")], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "sph.dx: must be > 0" in proc.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_builtin_default_is_a_valid_2d_pedal_tank():
+    config = load_config(text=DEFAULT_TANK_TOML)
+    assert config.tank.kind == "pedal" and config.tank.dim == 2
+    assert config.run.periods - config.output.fit_periods >= config.wave.ramp_periods
