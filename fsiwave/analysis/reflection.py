@@ -52,7 +52,7 @@ def _local_dispersion_k(omega, depth, g):
 
 def wavenumber(omega, depth, g=9.81):
     """Wavenumber k (rad/m) of linear gravity waves of angular frequency ``omega`` (rad/s) in water of
-    ``depth`` (m), from ω² = g k tanh(k h); uses ``fsiwave.theory.dispersion_k`` when that exists."""
+    ``depth`` (m), from ω² = g k tanh(k h); uses ``fsiwave.theory.dispersion.dispersion_k`` when that exists."""
     if not np.all(np.isfinite(omega)) or np.any(np.asarray(omega) <= 0):
         raise ValueError(f"omega must be positive and finite (rad/s), got {omega}")
     if not np.isfinite(depth) or depth <= 0:
@@ -60,13 +60,10 @@ def wavenumber(omega, depth, g=9.81):
     if not np.isfinite(g) or g <= 0:
         raise ValueError(f"g must be positive (m/s²), got {g}")
     try:
-        from fsiwave.theory import dispersion_k
-    except ImportError:
+        from fsiwave.theory.dispersion import dispersion_k
+    except ImportError:  # the shared theory module is optional for this analysis
         return _local_dispersion_k(omega, depth, g)
-    try:
-        return dispersion_k(omega, depth, g=g)
-    except TypeError:
-        return dispersion_k(omega, depth)
+    return dispersion_k(omega, depth, g=g)
 
 
 @dataclass(frozen=True)

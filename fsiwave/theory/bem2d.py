@@ -1,0 +1,500 @@
+"""Two-dimensional linear potential-flow reference for a floating section in finite depth (Rankine panels).
+
+Problem (SI units, x along the channel, y up, still water y = 0, flat bottom y = -h, time factor e^{-iωt}):
+the velocity potential Φ = Re(φ e^{-iωt}) of the fluid around a section oscillating with small amplitude,
+or held in an incident wave, satisfies Laplace's equation with
+
+* free surface y = 0:   ∂φ/∂y = K φ,  K = ω²/g;
+* bottom y = -h:        ∂φ/∂n = 0;
+* body surface:         ∂φ/∂n = n_j (radiation, unit velocity in mode j) or -∂φ_I/∂n (diffraction);
+* truncation walls x = x_L, x_R (several depths from the body): ∂φ/∂n = ik φ (outgoing propagating mode;
+  the evanescent modes have decayed there, which :func:`section_rao` lets you check via ``truncation``).
+
+Green's second identity with the Rankine source G = ln(r)/(2π) on the closed boundary of the truncated
+fluid domain, discretised with straight constant-potential panels and midpoint collocation (integrals of
+G and ∂G/∂n over each panel in closed form), gives a dense complex linear system for φ on all panels:
+
+    ½ φ_i - Σ_j φ_j ∫_j ∂G/∂n ds + Σ_j (∂φ/∂n)_j ∫_j G ds = 0.
+
+Modes and signs: j = 0 surge (x), 1 heave (y), 2 pitch = rotation θ about the z axis through the centre of
+gravity, positive counter-clockwise in the (x, y) plane (the +x end rises).  Normals n point out of the
+fluid (into the body); the generalised normal of pitch is n_2 = -(y - y_G) n_x + (x - x_G) n_y.
+Hydrodynamic force in mode i from the pressure p = iωρφ: F_i = iωρ ∫_body φ n_i ds.  Radiation force
+F_i = (ω² A_ij + iω B_ij) ξ_j for body displacement Re(ξ_j e^{-iωt}), hence per unit length (2D)
+A_ij = ρ Re ∫ φ_j n_i ds and B_ij = ωρ Im ∫ φ_j n_i ds.
+
+Incident wave: η_I = Re(a e^{i(k(x - x_G) - ωt)}), travelling towards +x, crest at the body's centre of
+gravity at t = 0; φ_I = -(i g a / ω) cosh k(y + h) / cosh kh e^{ik(x - x_G)}.  Exciting forces, RAOs and
+far-field amplitudes are per unit wave amplitude a and their phases are relative to this crest, so
+heave RAO → 1 and pitch RAO → ik (wave slope) in the long-wave limit.
+
+Motions of the freely floating section: [-ω²(M + A) - iωB + C] ξ = F_exc with M = diag(m, m, I_G) and the
+hydrostatic stiffness C from the section (per unit length): C_11 = ρ g B_wl, C_12 = ρ g ∫_wl (x - x_G) dx,
+C_22 = ρ g ∫_wl (x - x_G)² dx + ρ g V (y_B - y_G) (using m = ρ V).
+
+Checks available on the result: damping from the far-field radiated waves (energy flux) against the
+pressure integral, the exciting force from the Haskind relation (body integral and far field) against
+direct diffraction, and the energy balance |R|² + |T|² = 1 of the fixed-body diffraction problem.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["SectionRAO", "PanelMesh", "section_rao", "section_mesh", "hydrostatics", "rectangle", "semicircle"]
+
+MODES = ("surge", "heave", "pitch")
+
+
+# ---------------------------------------------------------------------------------------------- dispersion
+
+def _wavenumber(omega, depth, g):
+    """Propagating wavenumber k (rad/m) of ω² = g k tanh(kh), Newton from the Fenton & McKee guess."""
+    omega = np.asarray(omega, dtype=float)
+    k_deep = omega ** 2 / g
+    y = k_deep * depth
+    x = y / np.tanh(y ** 0.75) ** (2.0 / 3.0)
+    for _ in range(30):
+        t = np.tanh(x)
+        step = (x * t - y) / (t + x * (1.0 - t * t))
+        x = x - step
+        if np.all(np.abs(step) <= 1e-15 * x):
+            break
+    return x / depth
+
+
+# -------------------------------------------------------------------------------------------- geometry
+
+def semicircle(radius, n_vertices=181, center_x=0.0):
+    """Closed polygon (n, 2) (m) of a half-immersed circular section of ``radius`` (m) centred on the still
+    water line at x = ``center_x``, with a flat deck at y = 0.5·radius above water."""
+    if not radius > 0:
+        raise ValueError(f"radius must be positive (m), got {radius}")
+    theta = np.linspace(np.pi, 2 * np.pi, n_vertices)
+    arc = np.stack([center_x + radius * np.cos(theta), radius * np.sin(theta)], axis=1)
+    deck = np.array([[center_x + radius, 0.5 * radius], [center_x - radius, 0.5 * radius]])
+    return np.vstack([arc, deck])
+
+
+def rectangle(beam, draft, freeboard=None, center_x=0.0):
+    """Closed polygon (4, 2) (m) of a rectangular section of ``beam`` (m) and ``draft`` (m) centred on
+    x = ``center_x``, extending ``freeboard`` (m, default = draft) above the still water line."""
+    if not beam > 0 or not draft > 0:
+        raise ValueError(f"beam and draft must be positive (m), got beam={beam}, draft={draft}")
+    fb = draft if freeboard is None else freeboard
+    hb = 0.5 * beam
+    return np.array([[center_x - hb, fb], [center_x - hb, -draft], [center_x + hb, -draft], [center_x + hb, fb]])
+
+
+def _closed_ccw(polygon):
+    poly = np.asarray(polygon, dtype=float)
+    if poly.ndim != 2 or poly.shape[1] != 2 or poly.shape[0] < 3:
+        raise ValueError(f"polygon must be an (n >= 3, 2) array of (x, y) vertices in m, got shape {poly.shape}")
+    if not np.all(np.isfinite(poly)):
+        raise ValueError("polygon contains NaN or infinite coordinates")
+    if np.allclose(poly[0], poly[-1]):
+        poly = poly[:-1]
+    x, y = poly[:, 0], poly[:, 1]
+    area2 = np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
+    if abs(area2) == 0:
+        raise ValueError("polygon has zero area")
+    return poly if area2 > 0 else poly[::-1]
+
+
+def _wetted_path(polygon):
+    """Wetted part of a counter-clockwise section polygon: a polyline from the left waterline point, under
+    the body, to the right waterline point (so that reversed it runs along the fluid-domain boundary)."""
+    poly = _closed_ccw(polygon)
+    n = len(poly)
+    y = poly[:, 1]
+    if np.all(y < 0):
+        raise ValueError("polygon is fully submerged; only surface-piercing sections are supported")
+    if np.all(y >= 0):
+        raise ValueError("polygon lies entirely above the still water line y = 0")
+    # start the walk at a vertex above water so that the wetted run is contiguous
+    start = int(np.argmax(y))
+    pts = np.roll(poly, -start, axis=0)
+    path = []
+    entered = exited = False
+    for i in range(n):
+        p, q = pts[i], pts[(i + 1) % n]
+        if p[1] >= 0 > q[1]:
+            if entered:
+                raise ValueError("polygon crosses the still water line more than twice (one hull only)")
+            entered = True
+            s = p[1] / (p[1] - q[1])
+            path.append(p + s * (q - p))
+            path.append(q)
+        elif p[1] < 0 and q[1] < 0:
+            path.append(q)
+        elif p[1] < 0 <= q[1]:
+            s = p[1] / (p[1] - q[1])
+            path.append(p + s * (q - p))
+            exited = True
+            break
+    if not (entered and exited):
+        raise ValueError("could not find two still-water-line crossings of the polygon")
+    path = np.array(path)
+    path[0, 1] = path[-1, 1] = 0.0
+    if path[0, 0] >= path[-1, 0]:
+        raise ValueError("the section's waterline points are not ordered left to right; is the polygon valid?")
+    return path
+
+
+def _resample_polyline(path, size, corner_angle_deg=15.0):
+    """Nodes along a polyline at spacing <= size (m), keeping vertices where the direction turns by more
+    than ``corner_angle_deg`` (corners of rectangles, chines) as nodes."""
+    seg = np.diff(path, axis=0)
+    keep = np.linalg.norm(seg, axis=1) > 1e-12
+    path = np.vstack([path[:1], path[1:][keep]])
+    seg = np.diff(path, axis=0)
+    ang = np.arctan2(seg[:, 1], seg[:, 0])
+    turn = np.abs(np.angle(np.exp(1j * np.diff(ang))))
+    corner_idx = [0] + [i + 1 for i in np.nonzero(turn > np.radians(corner_angle_deg))[0]] + [len(path) - 1]
+    nodes = [path[:1]]
+    for a, b in zip(corner_idx[:-1], corner_idx[1:]):
+        piece = path[a:b + 1]
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(piece, axis=0), axis=1))])
+        n_pan = max(1, int(np.ceil(s[-1] / size - 1e-9)))
+        s_new = np.linspace(0.0, s[-1], n_pan + 1)[1:]
+        nodes.append(np.stack([np.interp(s_new, s, piece[:, 0]), np.interp(s_new, s, piece[:, 1])], axis=1))
+    return np.vstack(nodes)
+
+
+def _graded_nodes(a, b, size_a, size_b, size_max, growth):
+    """Nodes on the straight segment a→b (m) whose panel size grows geometrically (factor ``growth``)
+    from size_a at a and size_b at b up to size_max; returns the nodes excluding a, including b."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    length = float(np.linalg.norm(b - a))
+    s = np.linspace(0.0, length, 4001)
+    rate = growth - 1.0
+    local = np.minimum.reduce([np.full_like(s, size_max), size_a + rate * s, size_b + rate * (length - s)])
+    density = 1.0 / local
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))])
+    n_pan = max(1, int(np.ceil(cum[-1])))
+    s_nodes = np.interp(np.linspace(0.0, cum[-1], n_pan + 1), cum, s)[1:]
+    s_nodes[-1] = length
+    return a[None, :] + s_nodes[:, None] / length * (b - a)[None, :]
+
+
+@dataclass(frozen=True)
+class PanelMesh:
+    """Straight panels on the closed boundary of the truncated fluid domain (traversed counter-clockwise).
+
+    ``start``, ``end``, ``mid`` (m, (N, 2)); ``normal`` (unit, out of the fluid); ``length`` (m);
+    ``kind`` (N,) with 0 body, 1 free surface, 2 bottom, 3 left truncation, 4 right truncation;
+    ``x_left``, ``x_right`` (m) truncation positions; ``depth`` (m).
+    """
+
+    start: np.ndarray
+    end: np.ndarray
+    mid: np.ndarray
+    normal: np.ndarray
+    length: np.ndarray
+    kind: np.ndarray
+    x_left: float
+    x_right: float
+    depth: float
+
+    BODY, FREE_SURFACE, BOTTOM, LEFT, RIGHT = 0, 1, 2, 3, 4
+
+    def count(self, kind):
+        """Number of panels of ``kind`` (0 body ... 4 right truncation)."""
+        return int(np.sum(self.kind == kind))
+
+
+def section_mesh(polygon, depth, body_panel_size, far_panel_size, truncation, growth=1.1):
+    """Panel mesh of the fluid domain around a section: body wetted surface at ``body_panel_size`` (m),
+    free surface graded from the body size up to ``far_panel_size`` (m), truncation walls ``truncation``
+    (m) beyond the waterline points, bottom at y = -``depth`` (m). Raises ValueError on bad geometry."""
+    path = _wetted_path(polygon)
+    if np.min(path[:, 1]) <= -depth:
+        raise ValueError(f"the section's draft ({-np.min(path[:, 1]):.4g} m) reaches the bottom (depth {depth} m)")
+    body_nodes = _resample_polyline(path, body_panel_size)[::-1]  # right waterline → left waterline
+    x_a, x_b = path[0, 0], path[-1, 0]
+    x_left, x_right = x_a - truncation, x_b + truncation
+    gap = depth + np.min(path[:, 1])
+    bottom_max = min(far_panel_size * 2.0, max(0.5 * gap, body_panel_size), 0.25 * depth)
+    wall_max = min(far_panel_size, 0.25 * depth)
+    corner = min(far_panel_size, wall_max)
+    bottom_corner = min(wall_max, bottom_max)
+
+    loops = []  # (nodes including the start point, kind)
+    p0 = np.array([x_left, -depth])
+    p1 = np.array([x_right, -depth])
+    p2 = np.array([x_right, 0.0])
+    p3 = np.array([x_left, 0.0])
+    bottom = np.vstack([p0, _graded_nodes(p0, p1, bottom_corner, bottom_corner, bottom_max, growth)])
+    right = np.vstack([p1, _graded_nodes(p1, p2, bottom_corner, corner, wall_max, growth)])
+    fs_right = np.vstack([p2, _graded_nodes(p2, body_nodes[0], corner, body_panel_size, far_panel_size, growth)])
+    body = body_nodes
+    fs_left = np.vstack([body_nodes[-1], _graded_nodes(body_nodes[-1], p3, body_panel_size, corner,
+                                                       far_panel_size, growth)])
+    left = np.vstack([p3, _graded_nodes(p3, p0, corner, bottom_corner, wall_max, growth)])
+    for nodes, kind in ((bottom, PanelMesh.BOTTOM), (right, PanelMesh.RIGHT), (fs_right, PanelMesh.FREE_SURFACE),
+                        (body, PanelMesh.BODY), (fs_left, PanelMesh.FREE_SURFACE), (left, PanelMesh.LEFT)):
+        loops.append((nodes[:-1], nodes[1:], np.full(len(nodes) - 1, kind)))
+    start = np.vstack([lp[0] for lp in loops])
+    end = np.vstack([lp[1] for lp in loops])
+    kind = np.concatenate([lp[2] for lp in loops])
+    tangent = end - start
+    length = np.linalg.norm(tangent, axis=1)
+    tangent = tangent / length[:, None]
+    normal = np.stack([tangent[:, 1], -tangent[:, 0]], axis=1)  # right of a counter-clockwise walk: outward
+    return PanelMesh(start=start, end=end, mid=0.5 * (start + end), normal=normal, length=length, kind=kind,
+                     x_left=float(x_left), x_right=float(x_right), depth=float(depth))
+
+
+# ------------------------------------------------------------------------------------ influence matrices
+
+def influence_matrices(points, mesh):
+    """Closed-form panel integrals for field points ``points`` (m, (P, 2)) over all panels of ``mesh``:
+    S_ij = ∫_j ln(r)/(2π) ds (m) and D_ij = ∫_j ∂/∂n_q [ln(r)/(2π)] ds (-), both (P, N)."""
+    tangent = (mesh.end - mesh.start) / mesh.length[:, None]
+    d = points[:, None, :] - mesh.start[None, :, :]
+    xi = np.einsum("pnk,nk->pn", d, tangent)
+    eta = np.einsum("pnk,nk->pn", d, mesh.normal)
+    u1 = -xi
+    u2 = mesh.length[None, :] - xi
+
+    def antiderivative(u):
+        r2 = u * u + eta * eta
+        with np.errstate(divide="ignore", invalid="ignore"):
+            log_term = np.where(r2 > 0, 0.5 * u * np.log(np.where(r2 > 0, r2, 1.0)), 0.0)
+            atan_term = np.where(eta != 0, eta * np.arctan(u / np.where(eta != 0, eta, 1.0)), 0.0)
+        return log_term - u + atan_term
+
+    single = (antiderivative(u2) - antiderivative(u1)) / (2 * np.pi)
+    double = -np.arctan2(eta * mesh.length[None, :], u1 * u2 + eta * eta) / (2 * np.pi)
+    # a point on the panel itself: the principal value of the double layer of a straight panel is zero
+    on_panel = (np.abs(eta) <= 1e-12 * mesh.length[None, :]) & (u1 * u2 <= 0)
+    double[on_panel] = 0.0
+    return single, double
+
+
+# --------------------------------------------------------------------------------------------- results
+
+@dataclass(frozen=True)
+class SectionRAO:
+    """Frequency-domain results per unit length of a 2D section (modes surge, heave, pitch about G).
+
+    Shapes: (3, 3) / (3,) for a scalar ``omega``, with a leading frequency axis for an array.
+    ``added_mass`` (kg/m, kg, kg·m per unit length by block), ``damping`` (same units /s) from the
+    pressure integral; ``damping_farfield`` from the energy flux of the radiated waves;
+    ``exciting_force`` (N/m per m of wave amplitude; moment N·m/m per m) by direct diffraction;
+    ``exciting_force_haskind`` from the Haskind relation on the body; ``exciting_force_farfield`` from the
+    radiated wave amplitudes; ``rao`` (m/m, m/m, rad/m) complex motion per unit incident amplitude, phases
+    relative to the incident crest at x_G; ``pitch_per_ka`` = rao[2]/k (-); ``reflection``, ``transmission``
+    complex far-field coefficients of the fixed section; ``radiated_left``/``radiated_right`` complex
+    far-field wave amplitudes (m per m/s of body velocity, referred to x_G); ``k`` (rad/m), ``wavelength``
+    (m); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``mesh`` (the panel mesh used).
+    """
+
+    omega: np.ndarray | float
+    k: np.ndarray | float
+    wavelength: np.ndarray | float
+    added_mass: np.ndarray
+    damping: np.ndarray
+    damping_farfield: np.ndarray
+    exciting_force: np.ndarray
+    exciting_force_haskind: np.ndarray
+    exciting_force_farfield: np.ndarray
+    rao: np.ndarray
+    pitch_per_ka: np.ndarray | complex
+    reflection: np.ndarray | complex
+    transmission: np.ndarray | complex
+    radiated_left: np.ndarray
+    radiated_right: np.ndarray
+    stiffness: np.ndarray
+    mass_matrix: np.ndarray
+    mesh: PanelMesh
+
+    @property
+    def heave_rao(self):
+        """|heave| / a (-)."""
+        return np.abs(self.rao[..., 1])
+
+    @property
+    def pitch_rao_per_ka(self):
+        """|pitch| / (k a) (-)."""
+        return np.abs(self.pitch_per_ka)
+
+
+def hydrostatics(polygon, cog, rho=1000.0, g=9.81):
+    """Hydrostatic data of a section at rest (per unit length): dict with ``area`` (m², displaced),
+    ``centre_of_buoyancy`` (m, (2,)), ``waterline`` (x_left, x_right) (m) and ``stiffness`` (3, 3) in modes
+    (surge, heave, pitch about ``cog``): N/m², N/m, N·m/m per rad as appropriate."""
+    path = _wetted_path(polygon)
+    cx, cy = float(cog[0]), float(cog[1])
+    closed = np.vstack([path, path[:1]])  # close along the waterline
+    x, y = closed[:, 0], closed[:, 1]
+    cross = x[:-1] * y[1:] - x[1:] * y[:-1]
+    area_signed = 0.5 * np.sum(cross)
+    xb = np.sum((x[:-1] + x[1:]) * cross) / (6 * area_signed)
+    yb = np.sum((y[:-1] + y[1:]) * cross) / (6 * area_signed)
+    area = abs(area_signed)
+    x_a, x_b = path[0, 0], path[-1, 0]
+    beam = x_b - x_a
+    first = 0.5 * ((x_b - cx) ** 2 - (x_a - cx) ** 2)
+    second = ((x_b - cx) ** 3 - (x_a - cx) ** 3) / 3.0
+    c = np.zeros((3, 3))
+    c[1, 1] = rho * g * beam
+    c[1, 2] = c[2, 1] = rho * g * first
+    c[2, 2] = rho * g * second + rho * g * area * (yb - cy)
+    return {"area": area, "centre_of_buoyancy": np.array([xb, yb]), "waterline": (x_a, x_b), "stiffness": c}
+
+
+def _check_positive(name, value):
+    if not np.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be positive and finite, got {value}")
+
+
+def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
+                panels_per_wavelength=40, truncation=None, growth=1.1) -> SectionRAO:
+    """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.
+
+    ``polygon`` (m, (n, 2), closed, tank axes, still water y = 0), ``omega`` (rad/s, scalar or array),
+    ``depth`` (m), ``mass`` (kg per m of length, should equal ρ × displaced area), ``cog`` (x_G, y_G) (m),
+    ``inertia_pitch`` (kg·m²/m about G), ``rho`` (kg/m³), ``g`` (m/s²); ``panel_size`` (m, body panels;
+    default wetted length / 48); ``panels_per_wavelength`` on the free surface far from the body;
+    ``truncation`` (m, distance of the radiation boundaries from the waterline points, default
+    max(4·depth, shortest wavelength)). One mesh serves every frequency. Returns :class:`SectionRAO`
+    (see the module docstring for conventions). Raises ValueError naming a bad argument.
+    """
+    scalar = np.ndim(omega) == 0
+    omegas = np.atleast_1d(np.asarray(omega, dtype=float))
+    if omegas.ndim != 1 or not np.all(np.isfinite(omegas)) or np.any(omegas <= 0):
+        raise ValueError(f"omega must be positive finite angular frequencies (rad/s), got {omega}")
+    for name, value in (("depth", depth), ("mass", mass), ("inertia_pitch", inertia_pitch), ("rho", rho),
+                        ("g", g), ("panels_per_wavelength", panels_per_wavelength), ("growth", growth)):
+        _check_positive(name, value)
+    if growth < 1.0:
+        raise ValueError(f"growth must be >= 1, got {growth}")
+    cog = np.asarray(cog, dtype=float)
+    if cog.shape != (2,) or not np.all(np.isfinite(cog)):
+        raise ValueError(f"cog must be the (x, y) centre of gravity in m, got {cog}")
+    hydro = hydrostatics(polygon, cog, rho, g)
+    displaced = rho * hydro["area"]
+    if abs(mass - displaced) > 0.01 * displaced:
+        warnings.warn(f"mass {mass:.6g} kg/m differs from the displaced mass {displaced:.6g} kg/m by more than "
+                      "1 %: the section is not in equilibrium at this draft", stacklevel=2)
+    beam = hydro["waterline"][1] - hydro["waterline"][0]
+    if abs(hydro["centre_of_buoyancy"][0] - cog[0]) > 1e-3 * beam:
+        warnings.warn("the centre of gravity is not above the centre of buoyancy: the section would trim",
+                      stacklevel=2)
+
+    ks = _wavenumber(omegas, depth, g)
+    lam_min = 2 * np.pi / np.max(ks)
+    path = _wetted_path(polygon)
+    wetted_length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+    body_size = wetted_length / 48 if panel_size is None else float(panel_size)
+    _check_positive("panel_size", body_size)
+    far_size = max(lam_min / panels_per_wavelength, body_size)
+    trunc = max(4.0 * depth, lam_min) if truncation is None else float(truncation)
+    _check_positive("truncation", trunc)
+    mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth)
+
+    single, double = influence_matrices(mesh.mid, mesh)
+    base = 0.5 * np.eye(len(mesh.length)) - double
+    body = mesh.kind == PanelMesh.BODY
+    fs = mesh.kind == PanelMesh.FREE_SURFACE
+    walls = (mesh.kind == PanelMesh.LEFT) | (mesh.kind == PanelMesh.RIGHT)
+    nb = mesh.normal[body]
+    mb = mesh.mid[body]
+    lb = mesh.length[body]
+    gen_normal = np.stack([nb[:, 0], nb[:, 1], -(mb[:, 1] - cog[1]) * nb[:, 0] + (mb[:, 0] - cog[0]) * nb[:, 1]],
+                          axis=1)  # (n_body, 3)
+
+    mass_matrix = np.diag([mass, mass, inertia_pitch]).astype(float)
+    stiffness = hydro["stiffness"]
+    n_w = omegas.size
+    out = {name: np.zeros((n_w, 3, 3)) for name in ("added_mass", "damping", "damping_farfield")}
+    for name in ("exciting_force", "exciting_force_haskind", "exciting_force_farfield", "rao", "radiated_left",
+                 "radiated_right"):
+        out[name] = np.zeros((n_w, 3), dtype=complex)
+    refl = np.zeros(n_w, dtype=complex)
+    trans = np.zeros(n_w, dtype=complex)
+
+    left_idx = np.nonzero(mesh.kind == PanelMesh.LEFT)[0]
+    right_idx = np.nonzero(mesh.kind == PanelMesh.RIGHT)[0]
+    for iw, (w, k) in enumerate(zip(omegas, ks)):
+        big_k = w * w / g
+        beta = np.zeros(len(mesh.length), dtype=complex)
+        beta[fs] = big_k
+        beta[walls] = 1j * k
+        matrix = base + single * beta[None, :]
+        # incident wave of unit amplitude, crest at x_G at t = 0
+        amp_phi = -1j * g / w
+        cosh_kh = np.cosh(k * depth)
+        phase = np.exp(1j * k * (mb[:, 0] - cog[0]))
+        phi_inc = amp_phi * np.cosh(k * (mb[:, 1] + depth)) / cosh_kh * phase
+        grad_inc = np.stack([1j * k * phi_inc,
+                             amp_phi * k * np.sinh(k * (mb[:, 1] + depth)) / cosh_kh * phase], axis=1)
+        dn_inc = np.sum(grad_inc * nb, axis=1)
+        rhs_flux = np.zeros((len(mesh.length), 4), dtype=complex)
+        rhs_flux[body, :3] = gen_normal
+        rhs_flux[body, 3] = -dn_inc
+        phi = np.linalg.solve(matrix, -single @ rhs_flux)  # (N, 4)
+        phi_rad = phi[body, :3]
+        phi_sca = phi[body, 3]
+
+        integral = np.einsum("bi,bj,b->ij", gen_normal, phi_rad, lb)  # ∫ φ_j n_i ds
+        out["added_mass"][iw] = rho * integral.real
+        out["damping"][iw] = w * rho * integral.imag
+        out["exciting_force"][iw] = 1j * w * rho * np.einsum("bi,b->i", gen_normal, (phi_inc + phi_sca) * lb)
+        out["exciting_force_haskind"][iw] = 1j * w * rho * np.einsum(
+            "b,bi->i", lb, phi_inc[:, None] * gen_normal - phi_rad * dn_inc[:, None])
+
+        # far field: project the wall potential on the propagating mode Z0 = cosh k(y+h)/cosh kh
+        norm_z0 = (2 * k * depth + np.sinh(2 * k * depth)) / (4 * k * cosh_kh ** 2)
+
+        def mode_amplitude(idx, values):
+            y0 = np.minimum(mesh.start[idx, 1], mesh.end[idx, 1])
+            y1 = np.maximum(mesh.start[idx, 1], mesh.end[idx, 1])
+            weight = (np.sinh(k * (y1 + depth)) - np.sinh(k * (y0 + depth))) / (k * cosh_kh)
+            return weight @ values / norm_z0
+
+        a_left = mode_amplitude(left_idx, phi[left_idx])    # φ ≈ a_left Z0 e^{-ik(x - x_L)}
+        a_right = mode_amplitude(right_idx, phi[right_idx])  # φ ≈ a_right Z0 e^{+ik(x - x_R)}
+        # potentials referred to x_G, converted to elevation per unit body velocity: η = (iω/g) φ
+        pot_left = a_left[:3] * np.exp(-1j * k * (cog[0] - mesh.x_left))
+        pot_right = a_right[:3] * np.exp(1j * k * (cog[0] - mesh.x_right))
+        out["radiated_left"][iw] = 1j * w / g * pot_left
+        out["radiated_right"][iw] = 1j * w / g * pot_right
+        energy = rho * w * w * _group_speed(w, k, depth) / g
+        out["damping_farfield"][iw] = energy * (np.outer(pot_right, pot_right.conj()) +
+                                                np.outer(pot_left, pot_left.conj())).real.T
+        # Haskind in the far field: X_i = 2ωρk (-ig/ω) e^{ik(x_L - x_G)} a_left,i ∫Z0² (unit amplitude)
+        out["exciting_force_farfield"][iw] = (2 * w * rho * k * amp_phi * norm_z0 *
+                                              np.exp(1j * k * (mesh.x_left - cog[0])) * a_left[:3])
+        # scattered wave amplitudes → reflection and transmission of the fixed section
+        sca_left = 1j * w / g * a_left[3] * np.exp(-1j * k * (cog[0] - mesh.x_left))
+        sca_right = 1j * w / g * a_right[3] * np.exp(1j * k * (cog[0] - mesh.x_right))
+        refl[iw] = sca_left
+        trans[iw] = 1.0 + sca_right
+
+        impedance = -w * w * (mass_matrix + out["added_mass"][iw]) - 1j * w * out["damping"][iw] + stiffness
+        out["rao"][iw] = np.linalg.solve(impedance, out["exciting_force"][iw])
+
+    pitch_per_ka = out["rao"][:, 2] / ks
+
+    def pick(a):
+        return a[0] if scalar else a
+
+    return SectionRAO(
+        omega=pick(omegas), k=pick(ks), wavelength=pick(2 * np.pi / ks),
+        added_mass=pick(out["added_mass"]), damping=pick(out["damping"]),
+        damping_farfield=pick(out["damping_farfield"]), exciting_force=pick(out["exciting_force"]),
+        exciting_force_haskind=pick(out["exciting_force_haskind"]),
+        exciting_force_farfield=pick(out["exciting_force_farfield"]), rao=pick(out["rao"]),
+        pitch_per_ka=pick(pitch_per_ka), reflection=pick(refl), transmission=pick(trans),
+        radiated_left=pick(out["radiated_left"]), radiated_right=pick(out["radiated_right"]),
+        stiffness=stiffness, mass_matrix=mass_matrix, mesh=mesh)
+
+
+def _group_speed(omega, k, depth):
+    kh2 = 2 * k * depth
+    return 0.5 * omega / k * (1.0 + kh2 / np.sinh(kh2))
