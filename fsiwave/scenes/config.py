@@ -403,6 +403,11 @@ def validate(config: Config) -> Config:
     _need(tank.length >= 4 * sph.dx, "tank.length", f"must be >= 4 sph.dx = {4 * sph.dx:g} m, got {tank.length:g}")
     _need(wave.amplitude < tank.depth, "wave.amplitude",
           f"must be smaller than tank.depth = {tank.depth:g} m, got {wave.amplitude:g}")
+    for key, size in (("tank.depth", tank.depth), ("tank.width", tank.width if tank.dim == 3 else 0.0)):
+        n_dx = size / sph.dx
+        _need(abs(n_dx - round(n_dx)) <= 1e-6 * max(1.0, n_dx), key,
+              f"must be an integer number of spacings sph.dx (the particle lattice fills it exactly), "
+              f"{key.split('.')[1]} / dx = {n_dx:.6g}")
     if tank.dim == 3:
         _need(tank.width >= 4 * sph.dx, "tank.width",
               f"must be >= 4 sph.dx = {4 * sph.dx:g} m when tank.dim = 3, got {tank.width:g}")
