@@ -1,0 +1,262 @@
+"""Neighbour loops of the weakly-compressible SPH equations (compiled with numba, parallel over particles).
+
+All loops are gathers over the Verlet lists of particles sorted by cell: each particle
+accumulates its own sums in a fixed order, so results do not depend on the thread count.
+Notation: r_ij = r_i - r_j, V_j = m_j / rho_j, grad_i W_ij = F_ij r_ij (see kernels.py).
+
+* Continuity with density diffusion (Antuono et al. 2010, with the hydrostatic correction of
+  Fourtakas et al. 2019 applied per particle):
+      drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij
+                  + delta h c0 sum_{j fluid} 2 (rhoT_j - rhoT_i) (r_ji . grad_i W_ij) / |r_ij|^2 V_j,
+  where rhoT = rho - rho_H(height) is the density minus its hydrostatic value, so a column at rest
+  is an exact steady state of the diffusion term.
+* Momentum (Monaghan 1992/2005):
+      dv_i/dt = - sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij - sum_j m_j Pi_ij grad_i W_ij
+                + sum_j m_j nu (rho_i + rho_j)/(rho_i rho_j) (r_ij . grad_i W_ij)/(r^2 + eta^2) v_ij + g,
+  with Pi_ij = -alpha h c0 (v_ij . r_ij)/(r^2 + eta^2) / rho_bar_ij when v_ij . r_ij < 0 (Monaghan 1992),
+  eta^2 = 0.01 h^2, and the laminar term of Morris, Fox & Zhu (1997).
+* Walls: generalised wall boundary of Adami, Hu & Adams (2012):
+      p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf,  rho_w = EOS^-1(p_w),
+      no-slip: v_w,visc = 2 v_w - sum_f v_f W_wf / sum_f W_wf; free slip: no viscous wall term.
+"""
+
+import math
+
+import numba
+
+from .eos import eos_density, eos_pressure
+from .kernels import kernel_f, kernel_sigma, kernel_w
+from .neighbours import min_image
+from .state import BODY, FLUID, MOVING
+
+FREE_SLIP = 1
+
+
+@numba.njit(cache=True, parallel=True, fastmath=True)
+def continuity_pass(x, v, rho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
+                    delta, c0, eos, rho0, gamma, rho_new, p, drho):
+    """Advance fluid densities over dt with the continuity rate at mid-step positions, then apply the EOS.
+
+    Mid-step separations are r_ij - dt/2 v_ij (positions are at the end of the drift, velocities at
+    mid-step). Writes rho_new (kg/m^3), the pressure p (Pa) of fluid particles and the rate drho.
+    Boundary particles keep their density.
+    """
+    n = x.shape[0]
+    sig = kernel_sigma(kern, dim, h) / (h * h)
+    inv_h = 1.0 / h
+    cdiff = -2.0 * delta * h * c0
+    half = 0.5 * dt
+    for i in numba.prange(n):
+        if kind[i] != FLUID:
+            rho_new[i] = rho[i]
+            continue
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
+        rhoi = rho[i]
+        rti = rho_t[i]
+        acc_div = 0.0
+        acc_dif = 0.0
+        for k in range(nb_start[i], nb_start[i + 1]):
+            j = nb_list[k]
+            u0 = vi0 - v[j, 0]
+            u1 = vi1 - v[j, 1]
+            u2 = vi2 - v[j, 2]
+            r0 = min_image(xi0 - x[j, 0], period[0]) - half * u0
+            r1 = xi1 - x[j, 1] - half * u1
+            r2 = min_image(xi2 - x[j, 2], period[2]) - half * u2
+            rr = r0 * r0 + r1 * r1 + r2 * r2
+            q = math.sqrt(rr) * inv_h
+            if q >= 2.0:
+                continue
+            f = sig * kernel_f(q, kern)
+            vj = m[j] / rho[j]
+            acc_div += vj * f * (u0 * r0 + u1 * r1 + u2 * r2)
+            if kind[j] == FLUID:
+                acc_dif += (rho_t[j] - rti) * f * vj
+        rate = rhoi * acc_div + cdiff * acc_dif
+        drho[i] = rate
+        rn = rhoi + dt * rate
+        rho_new[i] = rn
+        p[i] = eos_pressure(rn, eos, rho0, c0, gamma)
+
+
+@numba.njit(cache=True, parallel=True, fastmath=True)
+def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
+              slip, eos, rho0, c0, gamma, v_visc):
+    """Adami et al. (2012) wall state: pressure p (Pa) and density rho of boundary particles from their
+    fluid neighbours, including the hydrostatic (g - a_w) term, and the velocity v_visc (m/s) seen by
+    the viscous terms (no-slip extrapolation or the wall's own velocity for free slip)."""
+    n = x.shape[0]
+    inv_h = 1.0 / h
+    g0, g1, g2 = gravity[0], gravity[1], gravity[2]
+    for i in numba.prange(n):
+        if kind[i] == FLUID:
+            v_visc[i, 0] = v[i, 0]
+            v_visc[i, 1] = v[i, 1]
+            v_visc[i, 2] = v[i, 2]
+            continue
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        sw = 0.0
+        sp = 0.0
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        sv0 = 0.0
+        sv1 = 0.0
+        sv2 = 0.0
+        for k in range(nb_start[i], nb_start[i + 1]):
+            j = nb_list[k]
+            r0 = min_image(xi0 - x[j, 0], period[0])
+            r1 = xi1 - x[j, 1]
+            r2 = min_image(xi2 - x[j, 2], period[2])
+            q = math.sqrt(r0 * r0 + r1 * r1 + r2 * r2) * inv_h
+            if q >= 2.0:
+                continue
+            w = kernel_w(q, kern)
+            sw += w
+            sp += p[j] * w
+            rw = rho[j] * w
+            s0 += rw * r0
+            s1 += rw * r1
+            s2 += rw * r2
+            sv0 += v[j, 0] * w
+            sv1 += v[j, 1] * w
+            sv2 += v[j, 2] * w
+        if sw > 1e-12:
+            pw = (sp + (g0 - acc_w[i, 0]) * s0 + (g1 - acc_w[i, 1]) * s1 + (g2 - acc_w[i, 2]) * s2) / sw
+            p[i] = pw
+            rho[i] = eos_density(pw, eos, rho0, c0, gamma)
+            if slip == FREE_SLIP:
+                v_visc[i, 0] = v[i, 0]
+                v_visc[i, 1] = v[i, 1]
+                v_visc[i, 2] = v[i, 2]
+            else:
+                v_visc[i, 0] = 2.0 * v[i, 0] - sv0 / sw
+                v_visc[i, 1] = 2.0 * v[i, 1] - sv1 / sw
+                v_visc[i, 2] = 2.0 * v[i, 2] - sv2 / sw
+        else:
+            p[i] = 0.0
+            rho[i] = rho0
+            v_visc[i, 0] = v[i, 0]
+            v_visc[i, 1] = v[i, 1]
+            v_visc[i, 2] = v[i, 2]
+
+
+@numba.njit(cache=True, parallel=True, fastmath=True)
+def momentum_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
+                  alpha, nu, c0, slip, a):
+    """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
+    Morris laminar viscosity and gravity; boundary particles get a = 0 here."""
+    n = x.shape[0]
+    sig = kernel_sigma(kern, dim, h) / (h * h)
+    inv_h = 1.0 / h
+    eta2 = 0.01 * h * h
+    ahc = alpha * h * c0
+    g0, g1, g2 = gravity[0], gravity[1], gravity[2]
+    wall_visc = slip != FREE_SLIP
+    for i in numba.prange(n):
+        if kind[i] != FLUID:
+            a[i, 0] = 0.0
+            a[i, 1] = 0.0
+            a[i, 2] = 0.0
+            continue
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        vi0, vi1, vi2 = v_visc[i, 0], v_visc[i, 1], v_visc[i, 2]
+        rhoi = rho[i]
+        pi_ = p[i]
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        for k in range(nb_start[i], nb_start[i + 1]):
+            j = nb_list[k]
+            r0 = min_image(xi0 - x[j, 0], period[0])
+            r1 = xi1 - x[j, 1]
+            r2 = min_image(xi2 - x[j, 2], period[2])
+            rr = r0 * r0 + r1 * r1 + r2 * r2
+            q = math.sqrt(rr) * inv_h
+            if q >= 2.0:
+                continue
+            f = sig * kernel_f(q, kern)
+            rhoj = rho[j]
+            mj = m[j]
+            inv_rr = 1.0 / (rhoi * rhoj)
+            coef = -mj * (pi_ + p[j]) * inv_rr
+            if kind[j] == FLUID or wall_visc:
+                u0 = vi0 - v_visc[j, 0]
+                u1 = vi1 - v_visc[j, 1]
+                u2 = vi2 - v_visc[j, 2]
+                ur = u0 * r0 + u1 * r1 + u2 * r2
+                if ur < 0.0:
+                    coef += mj * ahc * ur / (rr + eta2) * 2.0 / (rhoi + rhoj)
+                if nu > 0.0:
+                    lam = mj * nu * (rhoi + rhoj) * inv_rr * f * rr / (rr + eta2)
+                    a0 += lam * u0
+                    a1 += lam * u1
+                    a2 += lam * u2
+            a0 += coef * f * r0
+            a1 += coef * f * r1
+            a2 += coef * f * r2
+        a[i, 0] = a0 + g0
+        a[i, 1] = a1 + g1
+        a[i, 2] = a2 + g2
+
+
+@numba.njit(cache=True, parallel=True, fastmath=True)
+def boundary_force_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
+                        alpha, nu, c0, slip, force):
+    """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair
+    terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum)."""
+    n = x.shape[0]
+    sig = kernel_sigma(kern, dim, h) / (h * h)
+    inv_h = 1.0 / h
+    eta2 = 0.01 * h * h
+    ahc = alpha * h * c0
+    wall_visc = slip != FREE_SLIP
+    for w in numba.prange(n):
+        kw = kind[w]
+        if kw != MOVING and kw != BODY:
+            force[w, 0] = 0.0
+            force[w, 1] = 0.0
+            force[w, 2] = 0.0
+            continue
+        xw0, xw1, xw2 = x[w, 0], x[w, 1], x[w, 2]
+        vw0, vw1, vw2 = v_visc[w, 0], v_visc[w, 1], v_visc[w, 2]
+        rhow = rho[w]
+        pw = p[w]
+        mw = m[w]
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        for k in range(nb_start[w], nb_start[w + 1]):
+            i = nb_list[k]
+            # separation and relative velocity from the fluid particle's side (r_iw = r_i - r_w)
+            r0 = min_image(x[i, 0] - xw0, period[0])
+            r1 = x[i, 1] - xw1
+            r2 = min_image(x[i, 2] - xw2, period[2])
+            rr = r0 * r0 + r1 * r1 + r2 * r2
+            q = math.sqrt(rr) * inv_h
+            if q >= 2.0:
+                continue
+            f = sig * kernel_f(q, kern)
+            rhoi = rho[i]
+            inv_rr = 1.0 / (rhoi * rhow)
+            coef = -mw * (p[i] + pw) * inv_rr
+            if wall_visc:
+                u0 = v_visc[i, 0] - vw0
+                u1 = v_visc[i, 1] - vw1
+                u2 = v_visc[i, 2] - vw2
+                ur = u0 * r0 + u1 * r1 + u2 * r2
+                if ur < 0.0:
+                    coef += mw * ahc * ur / (rr + eta2) * 2.0 / (rhoi + rhow)
+                if nu > 0.0:
+                    lam = mw * nu * (rhoi + rhow) * inv_rr * f * rr / (rr + eta2)
+                    f0 -= m[i] * lam * u0
+                    f1 -= m[i] * lam * u1
+                    f2 -= m[i] * lam * u2
+            c = m[i] * coef * f
+            f0 -= c * r0
+            f1 -= c * r1
+            f2 -= c * r2
+        force[w, 0] = f0
+        force[w, 1] = f1
+        force[w, 2] = f2

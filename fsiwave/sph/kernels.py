@@ -1,0 +1,63 @@
+"""Smoothing kernels (scalar laws compiled with numba).
+
+Both kernels have support radius 2h and are normalised in 2D and 3D.
+Every function takes q = r/h; the normalisation factor sigma (1/m^dim)
+is computed once per call of a neighbour loop by :func:`kernel_sigma`.
+
+* Wendland C2 (Wendland 1995; Dehnen & Aly 2012):
+  W = sigma (1 - q/2)^4 (2q + 1), sigma = 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D.
+* Cubic B-spline (Monaghan & Lattanzio 1985):
+  W = sigma [1 - 3/2 q^2 + 3/4 q^3] (q < 1), sigma/4 (2 - q)^3 (1 <= q < 2),
+  sigma = 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D.
+
+The gradient is returned as a factor F with grad_i W(r_ij) = F r_ij (r_ij = r_i - r_j),
+F = (dW/dr)/r, which avoids a division by r in the loops.
+"""
+
+import math
+
+import numba
+
+WENDLAND = 0
+CUBIC = 1
+
+
+@numba.njit(cache=True, inline="always")
+def kernel_sigma(kern, dim, h):
+    """Normalisation factor sigma (1/m^dim) of kernel code ``kern`` in ``dim`` dimensions for smoothing length h (m)."""
+    if kern == WENDLAND:
+        if dim == 2:
+            return 7.0 / (4.0 * math.pi * h * h)
+        return 21.0 / (16.0 * math.pi * h * h * h)
+    if dim == 2:
+        return 10.0 / (7.0 * math.pi * h * h)
+    return 1.0 / (math.pi * h * h * h)
+
+
+@numba.njit(cache=True, inline="always")
+def kernel_w(q, kern):
+    """Kernel shape W/sigma at q = r/h (dimensionless, zero for q >= 2)."""
+    if q >= 2.0:
+        return 0.0
+    if kern == WENDLAND:
+        a = 1.0 - 0.5 * q
+        a2 = a * a
+        return a2 * a2 * (2.0 * q + 1.0)
+    if q < 1.0:
+        return 1.0 - 1.5 * q * q + 0.75 * q * q * q
+    b = 2.0 - q
+    return 0.25 * b * b * b
+
+
+@numba.njit(cache=True, inline="always")
+def kernel_f(q, kern):
+    """Gradient factor h^2 (dW/dr)/(r sigma) at q = r/h (dimensionless); grad W = sigma/h^2 * kernel_f * r_vec."""
+    if q >= 2.0:
+        return 0.0
+    if kern == WENDLAND:
+        a = 1.0 - 0.5 * q
+        return -5.0 * a * a * a
+    if q < 1.0:
+        return -3.0 + 2.25 * q
+    b = 2.0 - q
+    return -0.75 * b * b / q
