@@ -26,6 +26,16 @@ from fsiwave.theory.groups import (
     sph_effective_viscosity,
     theta_bar,
 )
+from fsiwave.theory.pedal import (
+    PEDAL_MODES,
+    PedalDesign,
+    PedalResponse,
+    inviscid_pedal_gain,
+    pedal_design,
+    pedal_determinant,
+    pedal_response,
+    viscous_free_wave_omega,
+)
 from fsiwave.theory.paddles import (
     NEAR_FIELD_MODES_MIN,
     NEAR_FIELD_MODES_PER_KH,
@@ -41,4 +51,6 @@ __all__ = [
     "PedalGroups", "Theta_bar", "k_bar", "lambda_bar", "omega_bar", "pedal_dimensional", "pedal_groups",
     "sph_effective_viscosity", "theta_bar",
     "NEAR_FIELD_MODES_MIN", "NEAR_FIELD_MODES_PER_KH", "flap_height_to_stroke", "paddle_near_field", "piston_height_to_stroke",
+    "PEDAL_MODES", "PedalDesign", "PedalResponse", "inviscid_pedal_gain", "pedal_design", "pedal_determinant",
+    "pedal_response", "viscous_free_wave_omega",
 ]
