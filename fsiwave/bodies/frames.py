@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+DOF_NAMES = ("surge", "heave", "sway", "roll", "pitch", "yaw")
 """Names of the six rigid-body degrees of freedom."""
 
 DOF_AXIS = {"surge": 0, "heave": 1, "sway": 2, "roll": 0, "yaw": 1, "pitch": 2}
