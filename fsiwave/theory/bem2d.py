@@ -158,8 +158,11 @@ def _resample_polyline(path, size, corner_angle_deg=15.0):
     for a, b in zip(corner_idx[:-1], corner_idx[1:]):
         piece = path[a:b + 1]
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(piece, axis=0), axis=1))])
-        n_pan = max(1, int(np.ceil(s[-1] / size - 1e-9)))
-        s_new = np.linspace(0.0, s[-1], n_pan + 1)[1:]
+        # cluster nodes towards the corners and waterline points, where the flow is singular: panel
+        # sizes run from size/3 at the ends of a piece to size in its middle
+        n_pan = max(1, int(np.ceil(1.5 * s[-1] / size - 1e-9)))
+        t = np.linspace(0.0, 1.0, n_pan + 1)[1:]
+        s_new = s[-1] * (t - 0.5 * np.sin(2 * np.pi * t) / (2 * np.pi))
         nodes.append(np.stack([np.interp(s_new, s, piece[:, 0]), np.interp(s_new, s, piece[:, 1])], axis=1))
     return np.vstack(nodes)
 
@@ -252,27 +255,27 @@ def section_mesh(polygon, depth, body_panel_size, far_panel_size, truncation, gr
 
 def influence_matrices(points, mesh):
     """Closed-form panel integrals for field points ``points`` (m, (P, 2)) over all panels of ``mesh``:
-    S_ij = ∫_j ln(r)/(2π) ds (m) and D_ij = ∫_j ∂/∂n_q [ln(r)/(2π)] ds (-), both (P, N)."""
-    tangent = (mesh.end - mesh.start) / mesh.length[:, None]
-    d = points[:, None, :] - mesh.start[None, :, :]
-    xi = np.einsum("pnk,nk->pn", d, tangent)
-    eta = np.einsum("pnk,nk->pn", d, mesh.normal)
-    u1 = -xi
-    u2 = mesh.length[None, :] - xi
+    S_ij = ∫_j ln(r)/(2π) ds (m) and D_ij = ∫_j ∂/∂n_q [ln(r)/(2π)] ds (-), both (P, N).
 
-    def antiderivative(u):
-        r2 = u * u + eta * eta
-        with np.errstate(divide="ignore", invalid="ignore"):
-            log_term = np.where(r2 > 0, 0.5 * u * np.log(np.where(r2 > 0, r2, 1.0)), 0.0)
-            atan_term = np.where(eta != 0, eta * np.arctan(u / np.where(eta != 0, eta, 1.0)), 0.0)
-        return log_term - u + atan_term
-
-    single = (antiderivative(u2) - antiderivative(u1)) / (2 * np.pi)
-    double = -np.arctan2(eta * mesh.length[None, :], u1 * u2 + eta * eta) / (2 * np.pi)
-    # a point on the panel itself: the principal value of the double layer of a straight panel is zero
+    In panel coordinates (u along the panel from the field point's foot, η its signed distance along the
+    normal) ∫ ln r du = ½u ln(u² + η²) - u + η atan(u/η), and the double layer is minus the angle θ the
+    panel subtends, θ = atan2(η L, u₁u₂ + η²); a point on the panel itself gets the principal value 0.
+    """
+    tx = (mesh.end[:, 0] - mesh.start[:, 0]) / mesh.length
+    ty = (mesh.end[:, 1] - mesh.start[:, 1]) / mesh.length
+    dx = points[:, 0:1] - mesh.start[None, :, 0]
+    dy = points[:, 1:2] - mesh.start[None, :, 1]
+    eta = dx * mesh.normal[None, :, 0] + dy * mesh.normal[None, :, 1]
+    u1 = -(dx * tx[None, :] + dy * ty[None, :])
+    u2 = u1 + mesh.length[None, :]
+    eta2 = eta * eta
+    theta = np.arctan2(eta * mesh.length[None, :], u1 * u2 + eta2)
     on_panel = (np.abs(eta) <= 1e-12 * mesh.length[None, :]) & (u1 * u2 <= 0)
-    double[on_panel] = 0.0
-    return single, double
+    theta[on_panel] = 0.0
+    tiny = 1e-300
+    single = (0.5 * (u2 * np.log(np.maximum(u2 * u2 + eta2, tiny)) - u1 * np.log(np.maximum(u1 * u1 + eta2, tiny)))
+              - mesh.length[None, :] + eta * theta) / (2 * np.pi)
+    return single, -theta / (2 * np.pi)
 
 
 # --------------------------------------------------------------------------------------------- results
@@ -290,7 +293,8 @@ class SectionRAO:
     relative to the incident crest at x_G; ``pitch_per_ka`` = rao[2]/k (-); ``reflection``, ``transmission``
     complex far-field coefficients of the fixed section; ``radiated_left``/``radiated_right`` complex
     far-field wave amplitudes (m per m/s of body velocity, referred to x_G); ``k`` (rad/m), ``wavelength``
-    (m); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``mesh`` (the panel mesh used).
+    (m); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``meshes`` (the panel mesh used, one per
+    frequency for an array ``omega``).
     """
 
     omega: np.ndarray | float
@@ -310,7 +314,14 @@ class SectionRAO:
     radiated_right: np.ndarray
     stiffness: np.ndarray
     mass_matrix: np.ndarray
-    mesh: PanelMesh
+    meshes: PanelMesh | tuple
+
+    @property
+    def panel_count(self):
+        """Number of panels of the mesh used at each frequency."""
+        if isinstance(self.meshes, PanelMesh):
+            return len(self.meshes.length)
+        return np.array([len(m.length) for m in self.meshes])
 
     @property
     def heave_rao(self):
@@ -353,15 +364,17 @@ def _check_positive(name, value):
 
 
 def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
-                panels_per_wavelength=40, truncation=None, growth=1.1) -> SectionRAO:
+                panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5) -> SectionRAO:
     """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.
 
     ``polygon`` (m, (n, 2), closed, tank axes, still water y = 0), ``omega`` (rad/s, scalar or array),
     ``depth`` (m), ``mass`` (kg per m of length, should equal ρ × displaced area), ``cog`` (x_G, y_G) (m),
     ``inertia_pitch`` (kg·m²/m about G), ``rho`` (kg/m³), ``g`` (m/s²); ``panel_size`` (m, body panels;
-    default wetted length / 48); ``panels_per_wavelength`` on the free surface far from the body;
+    default the smaller of wetted length / 48 and shortest wavelength / panels_per_wavelength);
+    ``panels_per_wavelength`` on the free surface far from the body;
     ``truncation`` (m, distance of the radiation boundaries from the waterline points, default
-    max(4·depth, shortest wavelength)). One mesh serves every frequency. Returns :class:`SectionRAO`
+    max(4·depth, shortest wavelength)); frequencies whose wavenumbers lie within a factor ``mesh_band``
+    share one mesh sized for the shortest of them. Returns :class:`SectionRAO`
     (see the module docstring for conventions). Raises ValueError naming a bad argument.
     """
     scalar = np.ndim(omega) == 0
@@ -387,16 +400,69 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
                       stacklevel=2)
 
     ks = _wavenumber(omegas, depth, g)
-    lam_min = 2 * np.pi / np.max(ks)
     path = _wetted_path(polygon)
     wetted_length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
-    body_size = wetted_length / 48 if panel_size is None else float(panel_size)
-    _check_positive("panel_size", body_size)
-    far_size = max(lam_min / panels_per_wavelength, body_size)
-    trunc = max(4.0 * depth, lam_min) if truncation is None else float(truncation)
-    _check_positive("truncation", trunc)
-    mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth)
+    if panel_size is not None:
+        _check_positive("panel_size", panel_size)
+    if truncation is not None:
+        _check_positive("truncation", truncation)
+    if not mesh_band > 1.0:
+        raise ValueError(f"mesh_band must be > 1, got {mesh_band}")
 
+    mass_matrix = np.diag([mass, mass, inertia_pitch]).astype(float)
+    stiffness = hydro["stiffness"]
+    n_w = omegas.size
+    out = {name: np.zeros((n_w, 3, 3)) for name in ("added_mass", "damping", "damping_farfield")}
+    for name in ("exciting_force", "exciting_force_haskind", "exciting_force_farfield", "rao", "radiated_left",
+                 "radiated_right"):
+        out[name] = np.zeros((n_w, 3), dtype=complex)
+    refl = np.zeros(n_w, dtype=complex)
+    trans = np.zeros(n_w, dtype=complex)
+    meshes = [None] * n_w
+
+    # frequencies whose wavenumbers lie within a factor mesh_band share a mesh sized for the shortest wave
+    todo = list(np.argsort(-ks))
+    while todo:
+        k_top = ks[todo[0]]
+        band = [i for i in todo if ks[i] * mesh_band >= k_top]
+        todo = [i for i in todo if i not in band]
+        lam_min = 2 * np.pi / k_top
+        body_size = (min(wetted_length / 48, lam_min / panels_per_wavelength) if panel_size is None
+                     else float(panel_size))
+        far_size = max(lam_min / panels_per_wavelength, body_size)
+        trunc = max(4.0 * depth, lam_min) if truncation is None else float(truncation)
+        mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth)
+        solved = _solve_band(mesh, omegas[band], ks[band], depth, cog, rho, g)
+        for j, iw in enumerate(band):
+            meshes[iw] = mesh
+            for name, value in solved.items():
+                if name in out:
+                    out[name][iw] = value[j]
+            refl[iw] = solved["reflection"][j]
+            trans[iw] = solved["transmission"][j]
+            w = omegas[iw]
+            impedance = -w * w * (mass_matrix + out["added_mass"][iw]) - 1j * w * out["damping"][iw] + stiffness
+            out["rao"][iw] = np.linalg.solve(impedance, out["exciting_force"][iw])
+
+    pitch_per_ka = out["rao"][:, 2] / ks
+
+    def pick(a):
+        return a[0] if scalar else a
+
+    return SectionRAO(
+        omega=pick(omegas), k=pick(ks), wavelength=pick(2 * np.pi / ks),
+        added_mass=pick(out["added_mass"]), damping=pick(out["damping"]),
+        damping_farfield=pick(out["damping_farfield"]), exciting_force=pick(out["exciting_force"]),
+        exciting_force_haskind=pick(out["exciting_force_haskind"]),
+        exciting_force_farfield=pick(out["exciting_force_farfield"]), rao=pick(out["rao"]),
+        pitch_per_ka=pick(pitch_per_ka), reflection=pick(refl), transmission=pick(trans),
+        radiated_left=pick(out["radiated_left"]), radiated_right=pick(out["radiated_right"]),
+        stiffness=stiffness, mass_matrix=mass_matrix,
+        meshes=meshes[0] if scalar else tuple(meshes))
+
+
+def _solve_band(mesh, omegas, ks, depth, cog, rho, g):
+    """Radiation (3 modes) and diffraction on one mesh for several frequencies (rad/s) and wavenumbers."""
     single, double = influence_matrices(mesh.mid, mesh)
     base = 0.5 * np.eye(len(mesh.length)) - double
     body = mesh.kind == PanelMesh.BODY
@@ -408,15 +474,13 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
     gen_normal = np.stack([nb[:, 0], nb[:, 1], -(mb[:, 1] - cog[1]) * nb[:, 0] + (mb[:, 0] - cog[0]) * nb[:, 1]],
                           axis=1)  # (n_body, 3)
 
-    mass_matrix = np.diag([mass, mass, inertia_pitch]).astype(float)
-    stiffness = hydro["stiffness"]
     n_w = omegas.size
     out = {name: np.zeros((n_w, 3, 3)) for name in ("added_mass", "damping", "damping_farfield")}
-    for name in ("exciting_force", "exciting_force_haskind", "exciting_force_farfield", "rao", "radiated_left",
+    for name in ("exciting_force", "exciting_force_haskind", "exciting_force_farfield", "radiated_left",
                  "radiated_right"):
         out[name] = np.zeros((n_w, 3), dtype=complex)
-    refl = np.zeros(n_w, dtype=complex)
-    trans = np.zeros(n_w, dtype=complex)
+    out["reflection"] = np.zeros(n_w, dtype=complex)
+    out["transmission"] = np.zeros(n_w, dtype=complex)
 
     left_idx = np.nonzero(mesh.kind == PanelMesh.LEFT)[0]
     right_idx = np.nonzero(mesh.kind == PanelMesh.RIGHT)[0]
@@ -473,26 +537,10 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         # scattered wave amplitudes → reflection and transmission of the fixed section
         sca_left = 1j * w / g * a_left[3] * np.exp(-1j * k * (cog[0] - mesh.x_left))
         sca_right = 1j * w / g * a_right[3] * np.exp(1j * k * (cog[0] - mesh.x_right))
-        refl[iw] = sca_left
-        trans[iw] = 1.0 + sca_right
+        out["reflection"][iw] = sca_left
+        out["transmission"][iw] = 1.0 + sca_right
 
-        impedance = -w * w * (mass_matrix + out["added_mass"][iw]) - 1j * w * out["damping"][iw] + stiffness
-        out["rao"][iw] = np.linalg.solve(impedance, out["exciting_force"][iw])
-
-    pitch_per_ka = out["rao"][:, 2] / ks
-
-    def pick(a):
-        return a[0] if scalar else a
-
-    return SectionRAO(
-        omega=pick(omegas), k=pick(ks), wavelength=pick(2 * np.pi / ks),
-        added_mass=pick(out["added_mass"]), damping=pick(out["damping"]),
-        damping_farfield=pick(out["damping_farfield"]), exciting_force=pick(out["exciting_force"]),
-        exciting_force_haskind=pick(out["exciting_force_haskind"]),
-        exciting_force_farfield=pick(out["exciting_force_farfield"]), rao=pick(out["rao"]),
-        pitch_per_ka=pick(pitch_per_ka), reflection=pick(refl), transmission=pick(trans),
-        radiated_left=pick(out["radiated_left"]), radiated_right=pick(out["radiated_right"]),
-        stiffness=stiffness, mass_matrix=mass_matrix, mesh=mesh)
+    return out
 
 
 def _group_speed(omega, k, depth):

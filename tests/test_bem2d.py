@@ -1,0 +1,217 @@
+"""2D Rankine-panel potential-flow reference checked against independent references.
+
+References: Green's identity for known harmonic functions; Ursell's (1949) multipole solution for the
+heaving half-immersed circle in deep water (implemented here independently of the panel method); energy
+conservation (radiated energy flux = damping, |R|² + |T|² = 1); the Haskind relation; reciprocity;
+long-wave limits of a freely floating section; hydrostatics of a rectangle in closed form.
+"""
+
+import numpy as np
+import pytest
+from scipy import special
+
+from fsiwave.theory import bem2d
+
+RHO, G = 1000.0, 9.81
+
+
+# ------------------------------------------------------------------------ Ursell multipole reference
+
+def ursell_semicircle_heave(kr, n_multipoles=16, n_colloc=60):
+    """Heave added mass A/(ρπa²/2) and damping B/(ρπa²ω/2) of a half-immersed circle in deep water,
+    K a = ω² a / g = kr, by Ursell's multipole expansion: a wave source at the centre plus the
+    multipoles cos(2mθ)/r^{2m} + K cos((2m-1)θ)/((2m-1) r^{2m-1}) (θ from the downward vertical), each
+    satisfying the free-surface condition, fitted to the body condition by least squares."""
+    a, big_k = 1.0, kr
+    theta = (np.arange(n_colloc) + 0.5) / n_colloc * np.pi / 2
+
+    def source(r, t):
+        # PV ∫ e^{k z}/(k - K) dk (z = y + ix, x >= 0) = e^{Kz}(E1(Kz) + iπ); outgoing wave term iπ e^{Ky}cos Kx
+        x, y = r * np.sin(t), -r * np.cos(t)
+        z = y + 1j * x
+        pv = np.exp(big_k * z) * (special.exp1(big_k * z) + 1j * np.pi)
+        dpv = -1.0 / z + big_k * pv
+        wave = 1j * np.pi * np.exp(big_k * y)
+        value = pv.real + wave * np.cos(big_k * x)
+        dx = -dpv.imag - wave * big_k * np.sin(big_k * x)
+        dy = dpv.real + wave * big_k * np.cos(big_k * x)
+        return value, np.sin(t) * dx - np.cos(t) * dy
+
+    m = np.arange(1, n_multipoles + 1)[None, :]
+    tt = theta[:, None]
+    multipole_dr = -2 * m * np.cos(2 * m * tt) / a ** (2 * m + 1) - big_k * np.cos((2 * m - 1) * tt) / a ** (2 * m)
+    matrix = np.hstack([source(a, theta)[1][:, None], multipole_dr])
+    # heave with unit upward velocity: ∂φ/∂r = -cos θ on r = a
+    coef, *_ = np.linalg.lstsq(matrix, -np.cos(theta).astype(complex), rcond=None)
+    xg, wg = np.polynomial.legendre.leggauss(64)
+    tg, wg = (xg + 1) * np.pi / 4, wg * np.pi / 4
+    mg = np.cos(2 * m * tg[:, None]) + big_k / (2 * m - 1) * np.cos((2 * m - 1) * tg[:, None])
+    phi = coef[0] * source(a, tg)[0] + mg @ coef[1:]
+    integral = 2 * a * np.sum(wg * phi * np.cos(tg))  # ∫ φ n_y ds over the wetted half circle
+    return integral.real / (np.pi / 2), integral.imag / (np.pi / 2)
+
+
+def test_ursell_reference_converged():
+    coarse = ursell_semicircle_heave(1.0, 10, 40)
+    fine = ursell_semicircle_heave(1.0, 24, 96)
+    np.testing.assert_allclose(coarse, fine, rtol=5e-4)
+
+
+# ------------------------------------------------------------------------------------ fixtures
+
+def _semicircle_result(kr, depth=10.0, **kwargs):
+    poly = bem2d.semicircle(1.0)
+    mass = RHO * np.pi / 2
+    omega = np.sqrt(G * np.asarray(kr))
+    return bem2d.section_rao(poly, omega, depth, mass, (0.0, -0.2), mass * 0.3, **kwargs), mass, omega
+
+
+@pytest.fixture(scope="module")
+def semicircle_deep():
+    return _semicircle_result(np.array([0.5, 1.0, 2.0]), panels_per_wavelength=40)
+
+
+BOX = dict(beam=0.4, draft=0.1, depth=0.5)
+
+
+def _box(omega, **kwargs):
+    poly = bem2d.rectangle(BOX["beam"], BOX["draft"], freeboard=0.1, center_x=0.3)
+    mass = RHO * BOX["beam"] * BOX["draft"]
+    cog = (0.3, -0.02)
+    return bem2d.section_rao(poly, omega, BOX["depth"], mass, cog, mass * (0.35 * BOX["beam"]) ** 2, **kwargs)
+
+
+@pytest.fixture(scope="module")
+def box_sweep():
+    k = np.array([2.0, 5.0, 10.0, 20.0])
+    omega = np.sqrt(G * k * np.tanh(k * BOX["depth"]))
+    return _box(omega, panels_per_wavelength=80)
+
+
+# ----------------------------------------------------------------------------------- the panel kernel
+
+def test_double_layer_sums_to_half_on_closed_boundary():
+    mesh = bem2d.section_mesh(bem2d.semicircle(1.0), 3.0, 0.1, 0.3, 6.0)
+    assert mesh.count(mesh.BODY) > 10 and mesh.count(mesh.LEFT) > 3
+    _, double = bem2d.influence_matrices(mesh.mid, mesh)
+    np.testing.assert_allclose(double.sum(axis=1), 0.5, atol=1e-12)
+
+
+@pytest.mark.parametrize("size", [0.2, 0.1, 0.05])
+def test_green_identity_reproduces_harmonic_function(size):
+    # u = e^{y} cos x is harmonic: ½u_i - Σ D_ij u_j + Σ S_ij ∂u/∂n_j → 0 as panels shrink
+    mesh = bem2d.section_mesh(bem2d.rectangle(1.0, 0.4), 1.5, size, size, 2.0, growth=1.0)
+    single, double = bem2d.influence_matrices(mesh.mid, mesh)
+    x, y = mesh.mid[:, 0], mesh.mid[:, 1]
+    u = np.exp(y) * np.cos(x)
+    grad = np.stack([-np.exp(y) * np.sin(x), np.exp(y) * np.cos(x)], axis=1)
+    un = np.sum(grad * mesh.normal, axis=1)
+    residual = 0.5 * u - double @ u + single @ un
+    # midpoint collocation with constant panels: error O(size) near corners
+    assert np.max(np.abs(residual)) < 0.25 * size
+
+
+# --------------------------------------------------------------------------------- published data
+
+def test_semicircle_heave_matches_ursell_multipoles(semicircle_deep):
+    res, mass, omega = semicircle_deep
+    ref = np.array([ursell_semicircle_heave(kr) for kr in (0.5, 1.0, 2.0)])
+    added = res.added_mass[:, 1, 1] / mass
+    damping = res.damping[:, 1, 1] / (mass * omega)
+    # h = 10 a is not infinitely deep: tanh(kh) >= 0.9999 at these frequencies
+    np.testing.assert_allclose(added, ref[:, 0], rtol=0.02)
+    np.testing.assert_allclose(damping, ref[:, 1], rtol=0.02)
+
+
+# ------------------------------------------------------------------------ conservation and identities
+
+def test_farfield_damping_equals_pressure_damping(box_sweep, semicircle_deep):
+    for res in (box_sweep, semicircle_deep[0]):
+        for i in range(3):
+            np.testing.assert_allclose(res.damping_farfield[:, i, i], res.damping[:, i, i], rtol=5e-3)
+
+
+def test_haskind_matches_direct_diffraction(box_sweep):
+    scale = np.abs(box_sweep.exciting_force)
+    np.testing.assert_allclose(box_sweep.exciting_force_haskind, box_sweep.exciting_force, rtol=0,
+                               atol=0.01 * scale.max())
+    np.testing.assert_allclose(box_sweep.exciting_force_farfield, box_sweep.exciting_force, rtol=0,
+                               atol=0.01 * scale.max())
+
+
+def test_fixed_section_conserves_energy(box_sweep):
+    balance = np.abs(box_sweep.reflection) ** 2 + np.abs(box_sweep.transmission) ** 2
+    np.testing.assert_allclose(balance, 1.0, atol=0.01)
+
+
+def test_reciprocity_and_symmetry(box_sweep):
+    for name in ("added_mass", "damping"):
+        mat = getattr(box_sweep, name)
+        scale = np.sqrt(np.abs(mat[:, 0, 0] * mat[:, 2, 2]))
+        assert np.all(np.abs(mat[:, 0, 2] - mat[:, 2, 0]) < 0.01 * scale)
+        # a section symmetric about x_G: heave decouples from surge and pitch
+        assert np.all(np.abs(mat[:, 0, 1]) < 1e-3 * np.abs(mat[:, 1, 1]))
+        assert np.all(np.abs(mat[:, 1, 2]) < 1e-3 * np.sqrt(np.abs(mat[:, 1, 1] * mat[:, 2, 2])))
+
+
+def test_radiation_condition_insensitive_to_truncation_distance():
+    # moving the radiation boundaries from 4 to 6 depths away changes the radiation impedance
+    # ω²A + iωB and the RAOs little: evanescent modes have decayed and spurious reflection is small
+    omega = np.sqrt(G * 8.0 * np.tanh(8.0 * BOX["depth"]))
+    near = _box(omega, truncation=4 * BOX["depth"], panels_per_wavelength=80)
+    far = _box(omega, truncation=6 * BOX["depth"], panels_per_wavelength=80)
+    for i in range(3):
+        z_near = omega ** 2 * near.added_mass[i, i] + 1j * omega * near.damping[i, i]
+        z_far = omega ** 2 * far.added_mass[i, i] + 1j * omega * far.damping[i, i]
+        assert abs(z_near - z_far) < 0.01 * abs(z_far)
+    np.testing.assert_allclose(near.rao, far.rao, rtol=0.01, atol=1e-3)
+
+
+def test_energy_error_shrinks_with_panel_size():
+    errors = []
+    for size in (np.pi / 24, np.pi / 48, np.pi / 96):
+        res, _, _ = _semicircle_result(2.0, depth=4.0, panel_size=size)
+        errors.append(abs(abs(res.reflection) ** 2 + abs(res.transmission) ** 2 - 1.0))
+    assert errors[1] < 0.7 * errors[0]
+    assert errors[2] < 0.7 * errors[1]
+
+
+# --------------------------------------------------------------------------------- freely floating
+
+def test_long_wave_limits_of_free_section():
+    kh = np.array([0.05, 0.1])
+    k = kh / BOX["depth"]
+    omega = np.sqrt(G * k * np.tanh(kh))
+    res = _box(omega)
+    # the section follows the water surface: heave -> a, pitch -> wave slope ik a, surge -> i a coth(kh)
+    np.testing.assert_allclose(res.rao[:, 1], 1.0, atol=2e-3)
+    np.testing.assert_allclose(res.pitch_per_ka, 1j, atol=3e-3)
+    np.testing.assert_allclose(res.rao[:, 0], 1j / np.tanh(kh), rtol=5e-3)
+    assert abs(res.rao[0, 1] - 1) < abs(res.rao[1, 1] - 1)
+
+
+def test_rectangle_hydrostatics_closed_form():
+    beam, draft, y_g = 0.4, 0.1, -0.02
+    hydro = bem2d.hydrostatics(bem2d.rectangle(beam, draft), (0.0, y_g), RHO, G)
+    assert hydro["area"] == pytest.approx(beam * draft)
+    np.testing.assert_allclose(hydro["centre_of_buoyancy"], [0.0, -draft / 2], atol=1e-14)
+    c = hydro["stiffness"]
+    assert c[1, 1] == pytest.approx(RHO * G * beam)
+    assert c[2, 2] == pytest.approx(RHO * G * (beam ** 3 / 12 + beam * draft * (-draft / 2 - y_g)))
+    assert c[1, 2] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_bad_input_named():
+    poly = bem2d.rectangle(0.4, 0.1)
+    with pytest.raises(ValueError, match="omega"):
+        bem2d.section_rao(poly, -1.0, 0.5, 40.0, (0, 0), 1.0)
+    with pytest.raises(ValueError, match="depth"):
+        bem2d.section_rao(poly, 5.0, 0.0, 40.0, (0, 0), 1.0)
+    with pytest.raises(ValueError, match="bottom"):
+        bem2d.section_rao(poly, 5.0, 0.05, 40.0, (0, 0), 1.0)
+    with pytest.raises(ValueError, match="submerged"):
+        bem2d.section_rao(poly - [0, 1.0], 5.0, 2.0, 40.0, (0, 0), 1.0)
+    with pytest.raises(ValueError, match="cog"):
+        bem2d.section_rao(poly, 5.0, 0.5, 40.0, (0, 0, 0), 1.0)
+    with pytest.warns(UserWarning, match="displaced mass"):
+        bem2d.section_rao(poly, 5.0, 0.5, 80.0, (0, -0.02), 1.0)
