@@ -8,7 +8,8 @@ DOFs surge (x), heave (y), sway (z), roll (about x), pitch (about z), yaw
 from .build import HullSpec, body_from_config, check_inside_tank, load_hull_spec
 from .frames import DOF_NAMES, DOFS_2D, attitude_angles, attitude_matrix
 from .hullforms import box_mesh, ship_mesh, wigley_mesh
-from .hydrostatics import Equilibrium, Hydrostatics, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
+from .hydrostatics import (Equilibrium, Hydrostatics, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d,
+                           hydrostatics_at_pose)
 from .mesh import count_self_intersections, load_mesh, validate_mesh
 from .particles import BodyParticles, default_layers, sample_mesh, sample_polygon
 from .recorder import BodyRecorder
@@ -20,6 +21,7 @@ __all__ = [
     "DOF_NAMES", "DOFS_2D", "attitude_angles", "attitude_matrix",
     "box_mesh", "ship_mesh", "wigley_mesh",
     "Equilibrium", "Hydrostatics", "equilibrium_2d", "equilibrium_3d", "hydrostatics_2d", "hydrostatics_3d",
+    "hydrostatics_at_pose",
     "count_self_intersections", "load_mesh", "validate_mesh",
     "BodyParticles", "default_layers", "sample_mesh", "sample_polygon",
     "BodyRecorder", "COLUMNS", "VELOCITY_COLUMNS", "ForcedOscillation", "LinearSpring", "RigidBody",

@@ -211,6 +211,30 @@ def hydrostatics_3d(mesh: trimesh.Trimesh, draft: float, heel: float = 0.0, trim
     return _assemble(_wetted_integrals_3d(placed, np.asarray(mesh.faces)), cog_tank, rho, g, 3)
 
 
+def hydrostatics_at_pose(mesh_or_polygon, cog, position, rotation, rho: float = 1000.0,
+                         g: float = GRAVITY) -> Hydrostatics:
+    """Hydrostatics of a body at a general pose: tank = position + rotation (body - cog).
+
+    ``mesh_or_polygon``: a trimesh mesh (3D) or an (n, 2) polygon (2D, counter-clockwise or
+    not); ``cog`` body coordinates of G (m); ``position`` tank coordinates of G (m); ``rotation``
+    body-to-tank matrix ((3, 3); in 2D the upper-left (2, 2) block is used).  Use it for
+    the exact (nonlinear) restoring force at any displacement.
+    """
+    rotation = np.asarray(rotation, dtype=float)
+    if isinstance(mesh_or_polygon, trimesh.Trimesh):
+        vertices = np.asarray(mesh_or_polygon.vertices, dtype=float)
+        placed = np.asarray(position, dtype=float) + (vertices - np.asarray(cog, dtype=float)) @ rotation.T
+        q = _wetted_integrals_3d(placed, np.asarray(mesh_or_polygon.faces))
+        return _assemble(q, np.asarray(position, dtype=float), rho, g, 3)
+    poly = np.asarray(mesh_or_polygon, dtype=float)
+    if polygon_area(poly) < 0:
+        poly = poly[::-1]
+    r2 = rotation[:2, :2]
+    pos2 = np.asarray(position, dtype=float)[:2]
+    placed = pos2 + (poly - np.asarray(cog, dtype=float)[:2]) @ r2.T
+    return _assemble(_wetted_integrals_2d(placed), np.array([pos2[0], pos2[1], 0.0]), rho, g, 2)
+
+
 def polygon_area(polygon: np.ndarray) -> float:
     """Signed area of a closed polygon (n, 2) by the shoelace formula (positive if counter-clockwise), m^2."""
     x, y = polygon[:, 0], polygon[:, 1]
