@@ -215,3 +215,21 @@ def test_bad_input_named():
         bem2d.section_rao(poly, 5.0, 0.5, 40.0, (0, 0, 0), 1.0)
     with pytest.warns(UserWarning, match="displaced mass"):
         bem2d.section_rao(poly, 5.0, 0.5, 80.0, (0, -0.02), 1.0)
+
+
+def test_held_surge_and_springs():
+    k = 6.0
+    omega = np.sqrt(G * k * np.tanh(k * BOX["depth"]))
+    free = _box(omega)
+    held = _box(omega, dofs=("heave", "pitch"))
+    assert held.rao[0] == 0
+    # the symmetric section's heave is decoupled from surge and pitch: unchanged when surge is held
+    assert held.rao[1] == pytest.approx(free.rao[1], rel=1e-6)
+    # a very stiff heave spring suppresses heave like F/C
+    stiff = 1e9
+    sprung = _box(omega, springs={"heave": stiff})
+    assert abs(sprung.rao[1]) == pytest.approx(abs(sprung.exciting_force[1]) / stiff, rel=1e-3)
+    with pytest.raises(ValueError, match="dofs"):
+        _box(omega, dofs=("sway",))
+    with pytest.raises(ValueError, match="springs"):
+        _box(omega, springs={"heave": -1.0})

@@ -364,7 +364,8 @@ def _check_positive(name, value):
 
 
 def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
-                panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5) -> SectionRAO:
+                panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5, dofs=MODES,
+                springs=None) -> SectionRAO:
     """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.
 
     ``polygon`` (m, (n, 2), closed, tank axes, still water y = 0), ``omega`` (rad/s, scalar or array),
@@ -374,7 +375,10 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
     ``panels_per_wavelength`` on the free surface far from the body;
     ``truncation`` (m, distance of the radiation boundaries from the waterline points, default
     max(4·depth, shortest wavelength)); frequencies whose wavenumbers lie within a factor ``mesh_band``
-    share one mesh sized for the shortest of them. Returns :class:`SectionRAO`
+    share one mesh sized for the shortest of them. ``dofs``: the free modes (subset of "surge", "heave",
+    "pitch"; the others are held, RAO 0); ``springs``: {mode: stiffness} of linear moorings about the rest
+    position (N/m per m for translations, N·m/rad per m for pitch), added to the hydrostatic
+    stiffness. Returns :class:`SectionRAO`
     (see the module docstring for conventions). Raises ValueError naming a bad argument.
     """
     scalar = np.ndim(omega) == 0
@@ -410,7 +414,19 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         raise ValueError(f"mesh_band must be > 1, got {mesh_band}")
 
     mass_matrix = np.diag([mass, mass, inertia_pitch]).astype(float)
-    stiffness = hydro["stiffness"]
+    stiffness = hydro["stiffness"].copy()
+    free = []
+    for dof in dofs:
+        if dof not in MODES:
+            raise ValueError(f"dofs: unknown mode {dof!r} (known: {', '.join(MODES)})")
+        free.append(MODES.index(dof))
+    free = sorted(set(free))
+    for dof, value in (springs or {}).items():
+        if dof not in MODES:
+            raise ValueError(f"springs: unknown mode {dof!r} (known: {', '.join(MODES)})")
+        if not np.isfinite(value) or value < 0:
+            raise ValueError(f"springs.{dof}: stiffness must be finite and >= 0, got {value}")
+        stiffness[MODES.index(dof), MODES.index(dof)] += float(value)
     n_w = omegas.size
     out = {name: np.zeros((n_w, 3, 3)) for name in ("added_mass", "damping", "damping_farfield")}
     for name in ("exciting_force", "exciting_force_haskind", "exciting_force_farfield", "rao", "radiated_left",
@@ -442,7 +458,9 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
             trans[iw] = solved["transmission"][j]
             w = omegas[iw]
             impedance = -w * w * (mass_matrix + out["added_mass"][iw]) - 1j * w * out["damping"][iw] + stiffness
-            out["rao"][iw] = np.linalg.solve(impedance, out["exciting_force"][iw])
+            if free:
+                sub = np.ix_(free, free)
+                out["rao"][iw, free] = np.linalg.solve(impedance[sub], out["exciting_force"][iw, free])
 
     pitch_per_ka = out["rao"][:, 2] / ks
 
