@@ -244,6 +244,48 @@ def test_solution_satisfies_the_papers_printed_linear_system():
     lhs = paper @ np.array([A, B, C, D]) / h
     assert np.allclose(lhs, [0, 0, x_b / h, y_b / h], rtol=0, atol=1e-12 * abs(y_b) / h * abs(beta))
     assert r.eta == pytest.approx(1j * B + C, rel=1e-12)  # eta = i B + C from the kinematic condition
+    # The printed closed forms (eq. FunctionSolutions) give B / C = (1 + i theta)/theta, i.e. row 2 of the system:
+    # that relation holds. (Their other rows do not; see docs/theory.md.)
+    assert B / C == pytest.approx((1 + 1j * theta) / theta, rel=1e-12)
+
+
+# --- the paper's qualitative claims about Fig. 7 and Fig. 6 (omega_bar = 1, x_b = y_b = h/24) -----------------
+
+def _fig7(theta_big, lambda_bar):
+    h = 1.0
+    wavelength = lambda_bar * h
+    k = 2 * np.pi / wavelength
+    return pedal_response(h, wavelength, np.sqrt(G * k), _nu(theta_big, h), h / 24, h / 24)
+
+
+def test_paper_claims_on_gain():
+    assert 0.9 < _fig7(1e-2, 2.0).gain < 1.2  # "nearly the same as the amplitude of the pedalling motion"
+    assert _fig7(1e-2, 3.0).gain > 3 * _fig7(1e-2, 2.0).gain  # "significant gain" at lambda/h = 3
+    assert _fig7(1e-1, 2.0).gain < 1  # "smaller than the amplitude of the pedalling motion"
+    assert _fig7(1e-1, 4.0).gain > 1.5
+
+
+def test_paper_claims_on_orbit_shapes():
+    y = np.linspace(-1.0, 0.0, 401)
+    # hourglass: orbits shrink into a waist between the bed and the surface
+    major = np.asarray(_fig7(1e-2, 2.0).orbit_ellipse(y)[0])
+    assert major.min() < 0.6 * min(major[0], major[-1]) and -0.8 < y[np.argmin(major)] < -0.2
+    # tornado: the principal axis passes through the vertical (slope changes sign) near y/h = -0.7
+    angle = np.asarray(_fig7(1e-1, 4.0).orbit_ellipse(y)[2])[4:]
+    flips = [y[4:][j] for j in range(len(angle) - 1) if abs(angle[j + 1] - angle[j]) > np.pi / 2]
+    assert len(flips) == 1 and -0.8 < flips[0] < -0.65
+
+
+def test_paper_claim_horizontal_velocity_peaks_below_the_surface():
+    # Fig. 6(g-i): theta_bar = 0.1, lambda/h = 10, diameter 0.01 h
+    h, lam = 1.0, 10.0
+    k = 2 * np.pi / lam
+    omega = np.sqrt(G * k)
+    r = pedal_response(h, lam, omega, 0.1 * omega / (2 * k * k), 0.005, 0.005)
+    y = np.linspace(-h, 0, 1001)
+    u = np.abs(r.u(y))
+    assert y[np.argmax(u)] < -0.1 * h and u.max() > 1.03 * u[-1]
+    assert np.argmax(np.abs(r.v(y))) == len(y) - 1  # the vertical velocity is largest at the surface
 
 
 @pytest.mark.parametrize("call, name", [

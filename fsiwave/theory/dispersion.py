@@ -50,7 +50,8 @@ def dispersion_k(omega, h, g=G_STANDARD):
         sech2 = 4.0 * e2 / (1.0 + e2) ** 2  # 1 - tanh^2 without cancellation at large x
         step = (x * t - y) / (t + x * sech2)
         x = x - step
-        if np.all(np.abs(step) <= 4e-16 * x):
+        # Newton converges quadratically: once the step is below 1e-9 x the iterate is at round-off.
+        if np.all(np.abs(step) <= 1e-9 * x):
             break
     k = np.where(deep, k_deep, x / h_finite)
     return scalar_or_array(k)

@@ -196,8 +196,9 @@ def pedal_response(h, wavelength, omega, nu, x_b, y_b, g=G_STANDARD) -> PedalRes
                          "omega^2 = g k tanh(kh) has no bounded response; give nu > 0") from None
     cond = np.linalg.cond(scaled)
     if np.any(~np.isfinite(solution)) or np.any(cond > 1e15):
-        raise ValueError("the pedal system is singular (inviscid resonance omega^2 = g k tanh(kh) with nu = 0); "
-                         "give nu > 0 or move omega off resonance")
+        raise ValueError("the pedal system is singular or ill-conditioned (condition number > 1e15): nu = 0 at "
+                         "the resonance omega^2 = g k tanh(kh), or omega_bar = 1 with kh > ~17 where the response's "
+                         "sensitivity e^{2kh} exceeds double precision; give nu > 0 or move omega off resonance")
     a1, a2, c1, c2 = (solution[..., i] for i in range(4))
     eta = 1j * (a1 - a2 * gr["e_k"]) + gr["inv_beta"] * c1 + gr["inv_alpha"] * gr["e_m"] * c2
     reference = np.where(np.abs(y_b) > 0, y_b, x_b)
