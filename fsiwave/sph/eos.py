@@ -14,15 +14,40 @@ TAIT = 0
 LINEAR = 1
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def eos_pressure(rho, eos, rho0, c0, gamma):
     """Pressure (Pa) of density ``rho`` (kg/m^3) for EOS code ``eos``."""
     if eos == TAIT:
-        return rho0 * c0 * c0 / gamma * ((rho / rho0) ** gamma - 1.0)
+        r = rho / rho0
+        if gamma == 7.0:
+            # the usual exponent by multiplication: pow() dominates this loop otherwise
+            r2 = r * r
+            rg = r2 * r2 * r2 * r
+        else:
+            rg = r ** gamma
+        return rho0 * c0 * c0 / gamma * (rg - 1.0)
     return c0 * c0 * (rho - rho0)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def hydrostatic_density(p, eos, rho0, c0, gamma):
+    """Density (kg/m^3) at pressure p (Pa) like :func:`eos_density`, by a five-term binomial series when
+    |p gamma/(rho0 c0^2)| < 0.05 (relative error < 1e-9), which avoids pow() in per-particle loops."""
+    if eos == TAIT:
+        x = p * gamma / (rho0 * c0 * c0)
+        if abs(x) < 0.05:
+            e = 1.0 / gamma
+            t = 1.0
+            s = 1.0
+            for k in range(5):
+                t *= (e - k) / (k + 1.0) * x
+                s += t
+            return rho0 * s
+        return eos_density(p, eos, rho0, c0, gamma)
+    return eos_density(p, eos, rho0, c0, gamma)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def eos_density(p, eos, rho0, c0, gamma):
     """Density (kg/m^3) at pressure ``p`` (Pa): the inverse of :func:`eos_pressure` (clamped at 1e-3 rho0)."""
     if eos == TAIT:
@@ -36,7 +61,7 @@ def eos_density(p, eos, rho0, c0, gamma):
     return rho
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def eos_internal_energy(rho, eos, rho0, c0, gamma):
     """Specific elastic energy e(rho) = integral of p/rho^2 drho from rho0 (J/kg), so that d(m e) = -p dV."""
     if eos == TAIT:

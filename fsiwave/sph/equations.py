@@ -13,7 +13,7 @@ Notation: r_ij = r_i - r_j, V_j = m_j / rho_j, grad_i W_ij = F_ij r_ij (see kern
 * Momentum (Monaghan 1992/2005):
       dv_i/dt = - sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij - sum_j m_j Pi_ij grad_i W_ij
                 + sum_j m_j nu (rho_i + rho_j)/(rho_i rho_j) (r_ij . grad_i W_ij)/(r^2 + eta^2) v_ij + g,
-  with Pi_ij = -alpha h c0 (v_ij . r_ij)/(r^2 + eta^2) / rho_bar_ij when v_ij . r_ij < 0 (Monaghan 1992),
+  with Pi_ij = -alpha h c0 (v_ij . r_ij)/(r^2 + eta^2) / rho_bar_ij (1/rho_bar = (1/rho_i + 1/rho_j)/2) when v_ij . r_ij < 0 (Monaghan 1992),
   eta^2 = 0.01 h^2, and the laminar term of Morris, Fox & Zhu (1997).
 * Walls: generalised wall boundary of Adami, Hu & Adams (2012):
       p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf,  rho_w = EOS^-1(p_w),
@@ -32,13 +32,13 @@ from .state import BODY, FLUID, MOVING
 FREE_SLIP = 1
 
 
-@numba.njit(cache=True, parallel=True, fastmath=True)
-def continuity_pass(x, v, rho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
                     delta, c0, eos, rho0, gamma, rho_new, p, drho):
     """Advance fluid densities over dt with the continuity rate at mid-step positions, then apply the EOS.
 
     Mid-step separations are r_ij - dt/2 v_ij (positions are at the end of the drift, velocities at
-    mid-step). Writes rho_new (kg/m^3), the pressure p (Pa) of fluid particles and the rate drho.
+    mid-step); irho = 1/rho. Writes rho_new (kg/m^3), the pressure p (Pa) of fluid particles and the rate drho.
     Boundary particles keep their density.
     """
     n = x.shape[0]
@@ -65,11 +65,8 @@ def continuity_pass(x, v, rho, rho_t, m, kind, nb_start, nb_list, period, dt, h,
             r1 = xi1 - x[j, 1] - half * u1
             r2 = min_image(xi2 - x[j, 2], period[2]) - half * u2
             rr = r0 * r0 + r1 * r1 + r2 * r2
-            q = math.sqrt(rr) * inv_h
-            if q >= 2.0:
-                continue
-            f = sig * kernel_f(q, kern)
-            vj = m[j] / rho[j]
+            f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
+            vj = m[j] * irho[j]
             acc_div += vj * f * (u0 * r0 + u1 * r1 + u2 * r2)
             if kind[j] == FLUID:
                 acc_dif += (rho_t[j] - rti) * f * vj
@@ -80,12 +77,13 @@ def continuity_pass(x, v, rho, rho_t, m, kind, nb_start, nb_list, period, dt, h,
         p[i] = eos_pressure(rn, eos, rho0, c0, gamma)
 
 
-@numba.njit(cache=True, parallel=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
-              slip, eos, rho0, c0, gamma, v_visc):
+              slip, eos, rho0, c0, gamma, v_visc, irho):
     """Adami et al. (2012) wall state: pressure p (Pa) and density rho of boundary particles from their
     fluid neighbours, including the hydrostatic (g - a_w) term, and the velocity v_visc (m/s) seen by
-    the viscous terms (no-slip extrapolation or the wall's own velocity for free slip)."""
+    the viscous terms (no-slip extrapolation or the wall's own velocity for free slip); also irho = 1/rho
+    of every particle (fluid densities must be up to date)."""
     n = x.shape[0]
     inv_h = 1.0 / h
     g0, g1, g2 = gravity[0], gravity[1], gravity[2]
@@ -94,6 +92,7 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
             v_visc[i, 0] = v[i, 0]
             v_visc[i, 1] = v[i, 1]
             v_visc[i, 2] = v[i, 2]
+            irho[i] = 1.0 / rho[i]
             continue
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         sw = 0.0
@@ -109,10 +108,8 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
             r0 = min_image(xi0 - x[j, 0], period[0])
             r1 = xi1 - x[j, 1]
             r2 = min_image(xi2 - x[j, 2], period[2])
-            q = math.sqrt(r0 * r0 + r1 * r1 + r2 * r2) * inv_h
-            if q >= 2.0:
-                continue
-            w = kernel_w(q, kern)
+            rr = r0 * r0 + r1 * r1 + r2 * r2
+            w = kernel_w(math.sqrt(rr) * inv_h, kern)
             sw += w
             sp += p[j] * w
             rw = rho[j] * w
@@ -125,7 +122,9 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
         if sw > 1e-12:
             pw = (sp + (g0 - acc_w[i, 0]) * s0 + (g1 - acc_w[i, 1]) * s1 + (g2 - acc_w[i, 2]) * s2) / sw
             p[i] = pw
-            rho[i] = eos_density(pw, eos, rho0, c0, gamma)
+            rw = eos_density(pw, eos, rho0, c0, gamma)
+            rho[i] = rw
+            irho[i] = 1.0 / rw
             if slip == FREE_SLIP:
                 v_visc[i, 0] = v[i, 0]
                 v_visc[i, 1] = v[i, 1]
@@ -137,16 +136,18 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
         else:
             p[i] = 0.0
             rho[i] = rho0
+            irho[i] = 1.0 / rho0
             v_visc[i, 0] = v[i, 0]
             v_visc[i, 1] = v[i, 1]
             v_visc[i, 2] = v[i, 2]
 
 
-@numba.njit(cache=True, parallel=True, fastmath=True)
-def momentum_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
                   alpha, nu, c0, slip, a):
     """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
-    Morris laminar viscosity and gravity; boundary particles get a = 0 here."""
+    Morris laminar viscosity and gravity; boundary particles get a = 0 here. irho = 1/rho (m^3/kg);
+    the mean density of the artificial viscosity is taken as 1/rho_bar = (1/rho_i + 1/rho_j)/2."""
     n = x.shape[0]
     sig = kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
@@ -162,7 +163,7 @@ def momentum_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern
             continue
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         vi0, vi1, vi2 = v_visc[i, 0], v_visc[i, 1], v_visc[i, 2]
-        rhoi = rho[i]
+        iri = irho[i]
         pi_ = p[i]
         a0 = 0.0
         a1 = 0.0
@@ -173,23 +174,20 @@ def momentum_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern
             r1 = xi1 - x[j, 1]
             r2 = min_image(xi2 - x[j, 2], period[2])
             rr = r0 * r0 + r1 * r1 + r2 * r2
-            q = math.sqrt(rr) * inv_h
-            if q >= 2.0:
-                continue
-            f = sig * kernel_f(q, kern)
-            rhoj = rho[j]
+            f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
+            irj = irho[j]
             mj = m[j]
-            inv_rr = 1.0 / (rhoi * rhoj)
-            coef = -mj * (pi_ + p[j]) * inv_rr
+            coef = -mj * (pi_ + p[j]) * (iri * irj)
             if kind[j] == FLUID or wall_visc:
                 u0 = vi0 - v_visc[j, 0]
                 u1 = vi1 - v_visc[j, 1]
                 u2 = vi2 - v_visc[j, 2]
                 ur = u0 * r0 + u1 * r1 + u2 * r2
-                if ur < 0.0:
-                    coef += mj * ahc * ur / (rr + eta2) * 2.0 / (rhoi + rhoj)
+                # branch-free artificial viscosity: only approaching pairs (ur < 0) contribute
+                inv_d = 1.0 / (rr + eta2)
+                coef += mj * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irj)
                 if nu > 0.0:
-                    lam = mj * nu * (rhoi + rhoj) * inv_rr * f * rr / (rr + eta2)
+                    lam = mj * nu * (iri + irj) * f * rr * inv_d
                     a0 += lam * u0
                     a1 += lam * u1
                     a2 += lam * u2
@@ -201,8 +199,8 @@ def momentum_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern
         a[i, 2] = a2 + g2
 
 
-@numba.njit(cache=True, parallel=True, fastmath=True)
-def boundary_force_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
                         alpha, nu, c0, slip, force):
     """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair
     terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum)."""
@@ -221,7 +219,7 @@ def boundary_force_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h
             continue
         xw0, xw1, xw2 = x[w, 0], x[w, 1], x[w, 2]
         vw0, vw1, vw2 = v_visc[w, 0], v_visc[w, 1], v_visc[w, 2]
-        rhow = rho[w]
+        irw = irho[w]
         pw = p[w]
         mw = m[w]
         f0 = 0.0
@@ -234,22 +232,18 @@ def boundary_force_pass(x, v_visc, rho, p, m, kind, nb_start, nb_list, period, h
             r1 = x[i, 1] - xw1
             r2 = min_image(x[i, 2] - xw2, period[2])
             rr = r0 * r0 + r1 * r1 + r2 * r2
-            q = math.sqrt(rr) * inv_h
-            if q >= 2.0:
-                continue
-            f = sig * kernel_f(q, kern)
-            rhoi = rho[i]
-            inv_rr = 1.0 / (rhoi * rhow)
-            coef = -mw * (p[i] + pw) * inv_rr
+            f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
+            iri = irho[i]
+            coef = -mw * (p[i] + pw) * (iri * irw)
             if wall_visc:
                 u0 = v_visc[i, 0] - vw0
                 u1 = v_visc[i, 1] - vw1
                 u2 = v_visc[i, 2] - vw2
                 ur = u0 * r0 + u1 * r1 + u2 * r2
-                if ur < 0.0:
-                    coef += mw * ahc * ur / (rr + eta2) * 2.0 / (rhoi + rhow)
+                inv_d = 1.0 / (rr + eta2)
+                coef += mw * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irw)
                 if nu > 0.0:
-                    lam = mw * nu * (rhoi + rhow) * inv_rr * f * rr / (rr + eta2)
+                    lam = mw * nu * (iri + irw) * f * rr * inv_d
                     f0 -= m[i] * lam * u0
                     f1 -= m[i] * lam * u1
                     f2 -= m[i] * lam * u2

@@ -8,11 +8,11 @@ import math
 
 import numba
 
-from .eos import eos_density, eos_internal_energy
+from .eos import eos_internal_energy, hydrostatic_density
 from .state import FLUID
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def kick_drift(x, v, a, rho, rho_t, kind, dt, dim, gravity, g_mag, h_ref, eos, rho0, c0, gamma):
     """Half kick v += dt/2 a, drift x += dt v (fluid), and the dynamic density rho_t = rho - rho_H at the
     mid-step height (used by the hydrostatic-consistent density diffusion)."""
@@ -29,13 +29,13 @@ def kick_drift(x, v, a, rho, rho_t, kind, dt, dim, gravity, g_mag, h_ref, eos, r
             if g_mag > 0.0:
                 height -= (x[i, d] - half * vd) * gravity[d] / g_mag
         if g_mag > 0.0:
-            rho_h = eos_density(rho0 * g_mag * (h_ref - height), eos, rho0, c0, gamma)
+            rho_h = hydrostatic_density(rho0 * g_mag * (h_ref - height), eos, rho0, c0, gamma)
         else:
             rho_h = rho0
         rho_t[i] = rho[i] - rho_h
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def kick(v, a, kind, dt, dim):
     """Half kick v += dt/2 a of fluid particles; returns (max |v|^2, max |a|^2, index of a non-finite
     acceleration or -1) over the fluid."""
@@ -62,7 +62,7 @@ def kick(v, a, kind, dt, dim):
     return vmax, amax, bad
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def fluid_energies(x, v, rho, m, kind, dim, gravity, eos, rho0, c0, gamma):
     """Kinetic, potential (m g height, zero at y = 0) and elastic energies (J, per metre in 2D) of the fluid."""
     n = x.shape[0]

@@ -22,7 +22,7 @@ WENDLAND = 0
 CUBIC = 1
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def kernel_sigma(kern, dim, h):
     """Normalisation factor sigma (1/m^dim) of kernel code ``kern`` in ``dim`` dimensions for smoothing length h (m)."""
     if kern == WENDLAND:
@@ -34,30 +34,28 @@ def kernel_sigma(kern, dim, h):
     return 1.0 / (math.pi * h * h * h)
 
 
-@numba.njit(cache=True, inline="always")
+# Both laws are written without data-dependent branches (max() clamps instead of `if q < ...`): the
+# neighbour loops call them for every list entry, and a mispredicted branch costs more than the arithmetic.
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def kernel_w(q, kern):
     """Kernel shape W/sigma at q = r/h (dimensionless, zero for q >= 2)."""
-    if q >= 2.0:
-        return 0.0
     if kern == WENDLAND:
-        a = 1.0 - 0.5 * q
+        a = max(1.0 - 0.5 * q, 0.0)
         a2 = a * a
         return a2 * a2 * (2.0 * q + 1.0)
-    if q < 1.0:
-        return 1.0 - 1.5 * q * q + 0.75 * q * q * q
-    b = 2.0 - q
-    return 0.25 * b * b * b
+    a = max(2.0 - q, 0.0)
+    b = max(1.0 - q, 0.0)
+    return 0.25 * a * a * a - b * b * b
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def kernel_f(q, kern):
-    """Gradient factor h^2 (dW/dr)/(r sigma) at q = r/h (dimensionless); grad W = sigma/h^2 * kernel_f * r_vec."""
-    if q >= 2.0:
-        return 0.0
+    """Gradient factor h^2 (dW/dr)/(r sigma) at q = r/h (dimensionless, q > 0); grad W = sigma/h^2 * kernel_f * r_vec."""
     if kern == WENDLAND:
-        a = 1.0 - 0.5 * q
+        a = max(1.0 - 0.5 * q, 0.0)
         return -5.0 * a * a * a
-    if q < 1.0:
-        return -3.0 + 2.25 * q
-    b = 2.0 - q
-    return -0.75 * b * b / q
+    a = max(2.0 - q, 0.0)
+    b = max(1.0 - q, 0.0)
+    return (3.0 * b * b - 0.75 * a * a) / max(q, 1e-12)

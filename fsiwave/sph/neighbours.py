@@ -49,7 +49,7 @@ class Grid:
         self.cutoff = cutoff
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def cell_keys(x, keys, lo, length, ncell, period, check, dim):
     """Wrap periodic coordinates into the domain, compute cell keys; return the index of an escaped particle or -1.
 
@@ -88,7 +88,7 @@ def cell_keys(x, keys, lo, length, ncell, period, check, dim):
     return bad
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def counting_sort(keys, n_cells, order, cell_start):
     """Stable counting sort: order[k] = index of the k-th particle by cell; cell_start (n_cells+1,) offsets."""
     n = keys.shape[0]
@@ -104,7 +104,7 @@ def counting_sort(keys, n_cells, order, cell_start):
         fill[k] += 1
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def min_image(r, period):
     """Minimum-image separation component r (m) for an axis of period ``period`` (0 = not periodic)."""
     if period > 0.0:
@@ -115,7 +115,7 @@ def min_image(r, period):
     return r
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, nb_start, nb_list, fill):
     """Count (fill=False) or write (fill=True) the Verlet lists of sorted particles.
 
@@ -171,7 +171,7 @@ def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, n
         counts[i] = cnt
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def prefix_sum(counts, nb_start):
     """CSR offsets nb_start[0] = 0, nb_start[i+1] = nb_start[i] + counts[i]; returns the total."""
     nb_start[0] = 0
@@ -180,7 +180,7 @@ def prefix_sum(counts, nb_start):
     return nb_start[counts.shape[0]]
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def max_displacement2(x, x_build, lo, length, check, dim):
     """Largest squared displacement (m^2) since the last list build, and the index of a particle outside
     the domain on a non-periodic axis (-1 if none)."""

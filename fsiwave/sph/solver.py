@@ -32,7 +32,7 @@ from .neighbours import Grid, NeighbourLists, max_displacement2
 from .params import SPHParams
 from .state import BODY, FLUID, MOVING, WALL, Particles
 
-_STATE_ARRAYS = ("x", "v", "a", "acc_w", "v_visc", "force", "x_build", "rho", "p", "m", "rho_t", "drho",
+_STATE_ARRAYS = ("x", "v", "a", "acc_w", "v_visc", "force", "x_build", "rho", "irho", "p", "m", "rho_t", "drho",
                  "kind", "pub")
 
 
@@ -87,7 +87,7 @@ class Solver:
         n = self.n
         for name in ("x", "v", "a", "acc_w", "v_visc", "force", "x_build"):
             setattr(self, name, np.zeros((n, 3)))
-        for name in ("rho", "rho_new", "p", "m", "rho_t", "drho"):
+        for name in ("rho", "rho_new", "irho", "p", "m", "rho_t", "drho"):
             setattr(self, name, np.zeros(n))
         self.kind = np.zeros(n, dtype=np.int32)
         self.pub = np.arange(n, dtype=np.int64)
@@ -177,7 +177,7 @@ class Solver:
             self._fail(f"particle {int(self.pub[bad])} ({self._kind_name(bad)}) left the domain at "
                        f"{self.x[bad, :self.dim].tolist()}")
         if not np.array_equal(order, np.arange(self.n)):
-            for name in ("x", "v", "acc_w", "rho", "m", "rho_t", "kind", "pub"):
+            for name in ("x", "v", "acc_w", "rho", "irho", "m", "rho_t", "kind", "pub"):
                 arr = getattr(self, name)
                 arr[...] = arr[order]
         self.inv[self.pub] = np.arange(self.n)
@@ -199,11 +199,11 @@ class Solver:
         per = self.grid.period
         h = prm.smoothing_length
         eq.wall_pass(self.x, self.v, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
-                     kern, self.dim, self._gravity, slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc)
-        eq.momentum_pass(self.x, self.v_visc, self.rho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
+                     kern, self.dim, self._gravity, slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc, self.irho)
+        eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
                          h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a)
         if self._group_pub or np.any(self.kind >= MOVING):
-            eq.boundary_force_pass(self.x, self.v_visc, self.rho, self.p, self.m, self.kind, nb.nb_start,
+            eq.boundary_force_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start,
                                    nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, self.force)
 
     def _wall_power(self):
@@ -261,7 +261,7 @@ class Solver:
         if 4.0 * d2 > self._skin * self._skin:
             self._rebuild()
         nb = self.nbl
-        eq.continuity_pass(self.x, self.v, self.rho, self.rho_t, self.m, self.kind, nb.nb_start, nb.nb_list,
+        eq.continuity_pass(self.x, self.v, self.rho, self.irho, self.rho_t, self.m, self.kind, nb.nb_start, nb.nb_list,
                            g.period, dt, prm.smoothing_length, kern, dim, prm.delta, prm.c0, eos, prm.rho0,
                            prm.gamma, self.rho_new, self.p, self.drho)
         self.rho, self.rho_new = self.rho_new, self.rho
