@@ -106,3 +106,16 @@ def test_pedal_response_broadcasts_over_parameters():
     single = [pedal_response(h, lam, w, 1e-3, 0.01, 0.01).eta for lam, w in zip([2.0, 3.0, 4.0], omega)]
     assert np.allclose(r.eta, single, rtol=1e-13, atol=0)
     assert np.shape(r.u(np.zeros(3))) == (3,)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: pedal_groups(1.0, 2.0, 3.0, -1e-6), "nu"),
+    (lambda: pedal_groups(1.0, -2.0, 3.0, 1e-6), "wavelength"),
+    (lambda: pedal_groups(np.ones(2), 2.0, np.ones(3), 1e-6), "shapes"),
+    (lambda: pedal_dimensional(1.0, 0.0, 1.0, 0.1), "lambda_bar"),
+    (lambda: pedal_dimensional(1.0, 2.0, np.nan, 0.1), "omega_bar"),
+    (lambda: pedal_dimensional(1.0, 2.0, 1.0, -0.1), "Theta_bar"),
+])
+def test_groups_bad_input_names_the_argument(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()
