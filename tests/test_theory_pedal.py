@@ -205,7 +205,6 @@ def test_profiles_satisfy_navier_stokes_and_boundary_conditions(theta_big, lambd
     xi_x, xi_y = r.displacement(-h)
     assert (xi_x, xi_y) == pytest.approx((1j * x_b, y_b), rel=1e-12)
     # free surface: kinematic, tangential and normal stress
-    top = np.array([-2 * d, -d, 0.0])
     eta = r.eta
     assert r.v(0.0) == pytest.approx(-1j * omega * eta, rel=1e-12)
     du0 = (3 * r.u(0.0) - 4 * r.u(-d) + r.u(-2 * d)) / (2 * d)
@@ -213,7 +212,6 @@ def test_profiles_satisfy_navier_stokes_and_boundary_conditions(theta_big, lambd
     assert abs(du0 + 1j * k * r.v(0.0)) < 1e-5 * k * scale_u
     normal = -r.pressure(0.0, rho) + rho * G * eta + 2 * rho * nu * dv0
     assert abs(normal) < 1e-6 * rho * G * abs(eta)
-    del top
 
 
 def test_solution_satisfies_the_papers_printed_linear_system():
