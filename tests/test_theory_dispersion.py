@@ -82,6 +82,7 @@ def test_evanescent_roots_solve_their_equation_in_their_intervals():
 @pytest.mark.parametrize("bad, name", [
     (dict(omega=-1.0, h=1.0), "omega"), (dict(omega=1.0, h=-2.0), "h"), (dict(omega=np.nan, h=1.0), "omega"),
     (dict(omega=1.0, h=0.0), "h"), (dict(omega=np.ones(3), h=np.ones(2)), "shapes"),
+    (dict(omega=np.array([1 + 1j]), h=1.0), "omega"), (dict(omega="fast", h=1.0), "omega"),
 ])
 def test_dispersion_bad_input_names_the_argument(bad, name):
     with pytest.raises(ValueError, match=name):

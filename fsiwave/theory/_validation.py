@@ -8,12 +8,12 @@ import numpy as np
 def real_array(name: str, value, *, positive: bool = False, nonnegative: bool = False,
                allow_inf: bool = False) -> np.ndarray:
     """``value`` as a float array; ValueError naming ``name`` if it is not real, is NaN, or breaks the sign rule."""
+    if np.iscomplexobj(value) or isinstance(value, complex):
+        raise ValueError(f"{name} must be real, got a complex value")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from exc
-    if np.iscomplexobj(np.asarray(value)):
-        raise ValueError(f"{name} must be real, got a complex value")
     if np.any(np.isnan(arr)):
         raise ValueError(f"{name} contains NaN")
     if not allow_inf and np.any(np.isinf(arr)):
