@@ -1,0 +1,134 @@
+"""The pedal-wavemaker tank: a periodic channel whose bottom moves on the orbits of linear theory.
+
+Geometry (SI units, y up, still surface y = 0): a fluid layer of depth h on a lattice of spacing dx
+over 0 ≤ x < L (periodic, L an integer number of wavelengths) and, in 3D, 0 ≤ z < W (periodic or
+between wall layers). Under the fluid, enough bottom wall layers to cover the kernel support are
+driven by :class:`fsiwave.motions.PedalBottom` with the orbit (x_b, y_b) from
+``fsiwave.theory.pedal_design``, given the viscosity the SPH scheme really has (artificial
+α h c₀/8 in 2D, /10 in 3D, plus the laminar ν), so that the recorded prediction compares like with
+like. The solver box leaves room above the surface for the crest and below the bottom for its orbit.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fsiwave.motions import PedalBottom, Ramp
+from fsiwave.scenes.base import Scene
+from fsiwave.scenes.config import GRAVITY, Config, ConfigError
+from fsiwave.sph import MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
+
+__all__ = ["build", "drive_frequency", "RHO0"]
+
+RHO0 = 1000.0
+"""Reference density of water (kg/m^3)."""
+TAIT_GAMMA = 7.0
+"""Exponent of the Tait equation of state used by the pedal tank."""
+
+
+def drive_frequency(config: Config) -> float | None:
+    """Forcing angular frequency ω = ω̄ √(g k) (rad/s), or None when ω̄ = 0 (the design mode chooses)."""
+    if config.wave.omega_bar == 0:
+        return None
+    return config.wave.omega_bar * math.sqrt(GRAVITY * config.wave_number)
+
+
+def _with(block: Particles, group: int, normal=None) -> Particles:
+    """The block with its driven-group code (and wall normals) set."""
+    block.group[:] = group
+    if normal is not None:
+        block.normal[:] = normal
+    return block
+
+
+def build(config: Config) -> Scene:
+    """Assemble the pedal tank of a validated config: particles, solver parameters, bottom motion, theory."""
+    from fsiwave.theory import pedal_design, sph_effective_viscosity
+
+    tank, wave, sph = config.tank, config.wave, config.sph
+    dim, h, L, dx = tank.dim, tank.depth, tank.length, sph.dx
+    k = config.wave_number
+    smoothing = sph.h_factor * dx
+
+    # c0 must not depend on the design (which depends on ν ∝ c0): size it from the target wave speed.
+    omega_guess = drive_frequency(config) or math.sqrt(GRAVITY * k * math.tanh(k * h))
+    u_max = 2.0 * wave.amplitude * omega_guess
+    c0 = sph.c0 if sph.c0 > 0 else sound_speed(h, u_max, GRAVITY)
+    nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
+    design = pedal_design(h, wave.wavelength, wave.amplitude, omega=drive_frequency(config), nu=nu,
+                          mode=wave.mode, g=GRAVITY)
+    omega = float(design.omega)
+    period = 2 * math.pi / omega
+    theory_amplitude = float(abs(design.response.eta))
+    x_b, y_b = complex(design.x_b), complex(design.y_b)
+
+    support = 2.0 * smoothing
+    layers = int(math.ceil(support / dx - 1e-9))
+
+    # Fluid lattice: x periodic on [0, L), y in (-h, 0) (z in (0, W) in 3D), hydrostatic density.
+    z_extent = ((0.0,), (tank.width,)) if dim == 3 else ((), ())
+    fluid = fluid_block((0.0, -h) + z_extent[0], (L, 0.0) + z_extent[1], dx, RHO0, GRAVITY, 0.0, c0,
+                        eos="tait", gamma=TAIT_GAMMA)
+    # Moving bottom: `layers` rows below y = -h, normals pointing up into the fluid.
+    up = np.zeros(dim)
+    up[1] = 1.0
+    bottom = _with(wall_block((0.0, -h - layers * dx) + z_extent[0], (L, -h) + z_extent[1], dx, RHO0, kind=MOVING),
+                   0, up)
+    blocks = [fluid, bottom]
+
+    top = 3.0 * max(wave.amplitude, theory_amplitude) + 2 * support  # room for the crest (and splash)
+    if dim == 3 and tank.sides == "walls":
+        # Fixed side walls at z < 0 and z > W, from the bottom wall to above the highest crest.
+        for z_lo, z_hi, nz_sign in ((-layers * dx, 0.0, 1.0), (tank.width, tank.width + layers * dx, -1.0)):
+            inward = np.zeros(dim)
+            inward[2] = nz_sign
+            rows = int(math.floor((h + layers * dx + top) / dx + 1e-9))
+            side = wall_block((0.0, -h - layers * dx, z_lo), (L, -h - layers * dx + rows * dx, z_hi), dx, RHO0,
+                              kind=WALL)
+            blocks.append(_with(side, -1, inward))
+    particles = Particles.concatenate(blocks)
+    bottom_indices = np.flatnonzero(particles.kind == MOVING)
+
+    plate = wave.wavelength / wave.segments if wave.bottom == "segments" else 0.0
+    motion = PedalBottom(indices=bottom_indices, reference_pos=particles.pos[bottom_indices].copy(),
+                         x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
+                         ramp=Ramp(wave.ramp_periods * period), plate_length=plate)
+
+    orbit = max(abs(x_b), abs(y_b))
+    y_min = -h - layers * dx - orbit - support
+    if dim == 2:
+        domain_min, domain_max, periodic, gravity = (0.0, y_min), (L, top), (True, False), (0.0, -GRAVITY)
+    else:
+        z_lo, z_hi = (0.0, tank.width) if tank.sides == "periodic" else (-layers * dx - support,
+                                                                       tank.width + layers * dx + support)
+        domain_min, domain_max = (0.0, y_min, z_lo), (L, top, z_hi)
+        periodic, gravity = (True, False, tank.sides == "periodic"), (0.0, -GRAVITY, 0.0)
+    try:
+        params = SPHParams(dim=dim, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=RHO0, c0=c0, eos="tait",
+                           gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta, gravity=gravity,
+                           cfl=sph.cfl, domain_min=domain_min, domain_max=domain_max, periodic=periodic,
+                           slip="no-slip", threads=sph.threads or None)
+    except ValueError as exc:
+        # The solver's own limits (e.g. a periodic axis shorter than three neighbour cells) name its
+        # parameters; say which scene key sets them.
+        key = {"axis 0": "tank.length", "axis 2": "tank.width"}
+        name = next((v for k, v in key.items() if k in str(exc)), "sph")
+        raise ConfigError(f"{name}: {exc}") from None
+
+    probes_x = np.asarray(config.output.probes_x, dtype=float)
+    n_level = max(8, int(round(L / (2 * dx))))
+    info = {
+        "scene": "pedal", "nu_effective": nu, "nu_artificial": nu - sph.nu, "c0": c0, "k": float(design.k),
+        "orbit_x_b_abs": abs(x_b), "orbit_y_b_abs": abs(y_b), "orbit_x_b_phase": math.atan2(x_b.imag, x_b.real),
+        "orbit_y_b_phase": math.atan2(y_b.imag, y_b.real), "theory_eta_phase": float(np.angle(design.response.eta)),
+        "pedal_diameter": 2 * orbit, "wall_layers": layers, "design_mode": wave.mode,
+        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n),
+    }
+    return Scene(config=config, particles=particles, params=params, driven=(motion,), omega=omega, period=period,
+                 t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=wave.amplitude,
+                 theory_amplitude=theory_amplitude, theory=design,
+                 probe_z=0.5 * tank.width if dim == 3 else None, still_level=0.0,
+                 level_x=(np.arange(n_level) + 0.5) * L / n_level,
+                 bottom_y=-h - layers * dx - orbit, info=info)

@@ -1,0 +1,155 @@
+"""The pedal-wavemaker tank: scene assembly against closed forms, and a reduced SPH run against linear theory."""
+
+import math
+
+import numpy as np
+import pytest
+
+from fsiwave.scenes import build_scene, load_config
+from fsiwave.sph.state import FLUID, MOVING, WALL
+
+G = 9.81
+
+
+def _scene(*overrides):
+    return build_scene(load_config(overrides=list(overrides)))
+
+
+def test_particle_blocks_fill_the_tank():
+    scene = _scene("sph.dx=0.02")
+    p = scene.particles
+    nx, ny = 100, 10  # L/dx, h/dx
+    layers = math.ceil(2 * 1.3 * 0.02 / 0.02)  # rows of bottom particles covering the kernel support 2h
+    assert np.count_nonzero(p.kind == FLUID) == nx * ny
+    assert np.count_nonzero(p.kind == MOVING) == nx * layers
+    fluid = p.pos[p.kind == FLUID]
+    assert fluid[:, 1].min() == pytest.approx(-0.2 + 0.01) and fluid[:, 1].max() == pytest.approx(-0.01)
+    bottom = p.pos[p.kind == MOVING]
+    assert bottom[:, 1].max() == pytest.approx(-0.2 - 0.01)
+    assert -0.2 - bottom[:, 1].min() + 0.01 >= 2 * 1.3 * 0.02  # support covered below the bed
+    # Hydrostatic start: mass ρ(p) dx² with p = ρ0 g |y| and ρ ≈ ρ0 (1 + p/(ρ0 c0²)) (Tait, to first order),
+    # so the column weighs ρ0 L h (1 + g h / (2 c0²)).
+    c0 = scene.params.c0
+    assert p.mass[p.kind == FLUID].sum() == pytest.approx(1000 * 2.0 * 0.2 * (1 + G * 0.2 / (2 * c0 ** 2)), rel=1e-4)
+    lo, hi = np.array(scene.params.domain_min), np.array(scene.params.domain_max)
+    assert np.all(p.pos >= lo) and np.all(p.pos <= hi)
+    assert scene.params.periodic == (True, False)
+    assert hi[1] >= 3 * 0.02  # room for the crest
+    assert lo[1] <= bottom[:, 1].min() - max(abs(scene.theory.x_b), abs(scene.theory.y_b))
+
+
+def test_inviscid_deep_water_orbit_is_airy_at_the_bottom():
+    """α = ν = 0: the design is the Airy deep-water orbit x_b = y_b = a e^{-kh} and η = a (e^{kh} gain)."""
+    scene = _scene("sph.alpha=0", "sph.nu=0")
+    k = 2 * math.pi / 2.0
+    assert scene.omega == pytest.approx(math.sqrt(G * k))
+    assert scene.theory.x_b == pytest.approx(0.02 * math.exp(-k * 0.2), rel=1e-9)
+    assert scene.theory.y_b == pytest.approx(0.02 * math.exp(-k * 0.2), rel=1e-9)
+    assert scene.theory_amplitude == pytest.approx(0.02, rel=1e-9)
+    motion = scene.driven[0]
+    assert motion.x_b == scene.theory.x_b and motion.k == pytest.approx(k)
+    assert motion.ramp.duration == pytest.approx(3 * scene.period)
+
+
+def test_theory_gets_the_viscosity_the_sph_scheme_has():
+    scene = _scene("sph.alpha=0.02", "sph.nu=1e-6", "sph.dx=0.02")
+    c0 = 10 * math.sqrt(G * 0.2)  # sound_speed(h): the long-wave speed dominates 2aω here
+    assert scene.params.c0 == pytest.approx(c0)
+    nu = 0.02 * 1.3 * 0.02 * c0 / 8 + 1e-6  # α h c0 / 8 (2D) + laminar
+    assert scene.theory.nu == pytest.approx(nu)
+    assert scene.info["nu_effective"] == pytest.approx(nu)
+    explicit = _scene("sph.c0=30", "sph.dx=0.02")
+    assert explicit.params.c0 == 30 and explicit.theory.nu == pytest.approx(0.01 * 1.3 * 0.02 * 30 / 8)
+
+
+def test_orbit_phase_is_continuous_across_the_periodic_boundary():
+    scene = _scene("tank.length=4.0", "sph.dx=0.02", "output.probes_x=[1.0]")
+    motion = scene.driven[0]
+    ref = motion.reference_pos
+    pos, vel, _ = motion.kinematics(5 * scene.period)
+    first = np.isclose(ref[:, 0], 0.01)
+    last = np.isclose(ref[:, 0], 4.0 - 0.01)
+    # x = dx/2 and x = L - dx/2 are one spacing apart through the boundary: same orbit, phase shifted by k dx.
+    disp_first, disp_last = pos[first] - ref[first], pos[last] - ref[last]
+    k, dx = motion.k, 0.02
+    rot = np.array([[math.cos(k * dx), -math.sin(k * dx)], [math.sin(k * dx), math.cos(k * dx)]])
+    np.testing.assert_allclose(disp_last @ rot.T, disp_first, atol=1e-12)
+
+
+def test_segments_are_plates_of_one_eighth_wavelength():
+    scene = _scene("wave.bottom=segments", "wave.segments=8", "sph.dx=0.025")
+    motion = scene.driven[0]
+    assert motion.plate_length == pytest.approx(0.25)
+    pos, _, _ = motion.kinematics(4 * scene.period)
+    disp = pos - motion.reference_pos
+    plate = np.floor(motion.reference_pos[:, 0] / 0.25 + 1e-9).astype(int)
+    for j in range(8):
+        assert np.ptp(disp[plate == j], axis=0).max() < 1e-15  # rigid translation
+
+
+def test_free_wave_mode_forces_at_the_dispersion_frequency():
+    from fsiwave.theory import dispersion_omega
+
+    scene = _scene("wave.mode='free-wave'", "wave.omega_bar=0", "sph.dx=0.02")
+    assert scene.omega == pytest.approx(float(dispersion_omega(math.pi, 0.2)))
+    assert abs(scene.theory.x_b) < 0.02 * math.exp(-math.pi * 0.2)  # resonant: a smaller orbit suffices
+    assert abs(scene.theory.response.eta) == pytest.approx(0.02, rel=1e-9)
+
+
+@pytest.mark.parametrize("sides", ["periodic", "walls"])
+def test_3d_extrusion(sides):
+    scene = _scene("tank.dim=3", "tank.width=0.25", f"tank.sides={sides}", "sph.dx=0.025")
+    p = scene.particles
+    assert p.dim == 3
+    assert np.count_nonzero(p.kind == FLUID) == 80 * 8 * 10
+    assert scene.params.periodic == (True, False, sides == "periodic")
+    assert scene.probe_z == pytest.approx(0.125)
+    walls = p.pos[p.kind == WALL]
+    if sides == "walls":
+        assert walls.shape[0] > 0 and np.all((walls[:, 2] < 0) | (walls[:, 2] > 0.25))
+        assert walls[:, 1].max() > 0.0  # side walls reach above the still surface
+    else:
+        assert walls.shape[0] == 0
+    lo, hi = np.array(scene.params.domain_min), np.array(scene.params.domain_max)
+    assert np.all(p.pos >= lo) and np.all(p.pos <= hi)
+
+
+@pytest.mark.slow
+def test_reduced_pedal_tank_matches_linear_theory():
+    """A coarse 2D tank (λ = 1 m, h = 0.1 m, dx = 0.02 m: 5 particles over the depth, 400 particles).
+
+    Forcing at ω̄ = 2 (ω = 2√(gk)), far above the free-wave frequency ω₀ = √(gk tanh kh): the linear response
+    η/y_b = 1 / (cosh kh (1 − ω₀²/ω²)) is then only weakly sensitive to how well the coarse SPH tank
+    reproduces the free-wave dispersion (δη/η ≈ 2 δω₀/ω₀ · (ω₀²/ω²)/(1 − ω₀²/ω²) ≈ 0.33 δω₀/ω₀), while at
+    ω̄ = 1 (the deep-water design) the same dispersion error is amplified about 2.5 times (see
+    docs/tank.md). The 8 % tolerance allows a free-wave frequency error of 10 % at five particles over
+    the depth (0.33 × 10 % ≈ 3 %) plus the surface position's discretisation (the interpolated surface
+    is uncertain by a fraction of dx; dx/2 of a 10 mm amplitude would be 100 %, but averaged along a smooth
+    profile over 50 particles per wavelength the measured bias is a few %). The probe spread is bounded
+    by the same resolution error; the volume and mean level are conservation checks independent of
+    the wave.
+    """
+    from fsiwave.simulation import Simulation
+
+    config = load_config(overrides=[
+        "tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.01", "wave.omega_bar=2.0",
+        "wave.ramp_periods=2", "run.periods=7", "output.fit_periods=4", "sph.dx=0.02",
+        "output.probes_x=[0.125, 0.375, 0.625, 0.875]"])
+    scene = build_scene(config)
+    result = Simulation(scene, write=False, progress=False).run()
+    assert result.theory_amplitude == pytest.approx(0.01, rel=1e-9)
+    assert result.mean_amplitude == pytest.approx(result.theory_amplitude, rel=0.08)
+    assert result.probe_spread < 0.10
+    volume = result.diagnostics["volume"]
+    assert np.max(np.abs(volume / volume[0] - 1)) < 1e-3  # weakly compressible: ρ varies by ~(u/c0)² and g h/c0²
+    level = result.diagnostics["mean_level"]
+    assert np.max(np.abs(level - level[0])) < 0.1 * 0.01  # mean level constant to 10 % of the amplitude
+    assert np.all(result.diagnostics["leaked"] == 0)
+    assert np.all(np.isfinite(result.eta))
+
+
+def test_periodic_width_below_three_neighbour_cells_is_a_config_error():
+    from fsiwave.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="tank.width: periodic"):
+        _scene("tank.dim=3", "tank.width=0.1", "sph.dx=0.025")
