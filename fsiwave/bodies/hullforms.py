@@ -61,17 +61,21 @@ def _two_sided_hull(x, y, w, closing_rows=("deck",), transom=False) -> trimesh.T
 
     faces = []
 
-    def add_quad(a, b, c, d, is_shared):
-        # choose the diagonal that never makes a triangle lying flat on the centreplane
-        # (it would appear on both sides and break the two-faces-per-edge topology)
+    def add_quad(a, b, c, d, is_shared, flip=False, aft=True):
+        # diagonals mirror about midship (aft half a-c, fore half b-d) so a symmetric hull gives a
+        # symmetric mesh; a diagonal that would make a triangle lying flat on the centreplane (it
+        # would appear on both sides and break the two-faces-per-edge topology) is swapped
         sa, sb, sc, sd = is_shared
-        if not ((sa and sb and sc) or (sa and sc and sd)):
+        ac_ok = not ((sa and sb and sc) or (sa and sc and sd))
+        bd_ok = not ((sa and sb and sd) or (sb and sc and sd))
+        use_ac = (aft and ac_ok) or not bd_ok
+        if use_ac:
             tris = ((a, b, c), (a, c, d))
         else:
             tris = ((a, b, d), (b, c, d))
         for tri in tris:
             if len(set(tri)) == 3:
-                faces.append(tri)
+                faces.append(tri[::-1] if flip else tri)
 
     for side in (0, 1):
         for i in range(nu1 - 1):
@@ -79,16 +83,14 @@ def _two_sided_hull(x, y, w, closing_rows=("deck",), transom=False) -> trimesh.T
                 corners = ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1))
                 ids = [index[side, a, b] for a, b in corners]
                 flags = [shared[a, b] for a, b in corners]
-                if side == 1:
-                    ids = ids[::-1]
-                    flags = flags[::-1]
-                add_quad(*ids, flags)
+                # the starboard side mirrors the port triangulation (same diagonals, reversed winding)
+                add_quad(*ids, flags, flip=side == 1, aft=2 * i + 1 < nu1 - 1)
     # deck strip between port and starboard top rows
     j = nv1 - 1
     for i in range(nu1 - 1):
         ids = [index[0, i, j], index[0, i + 1, j], index[1, i + 1, j], index[1, i, j]]
         flags = [shared[i, j], shared[i + 1, j], shared[i + 1, j], shared[i, j]]
-        add_quad(*ids, flags)
+        add_quad(*ids, flags, aft=2 * i + 1 < nu1 - 1)
     if transom:
         i = 0
         for j in range(nv1 - 1):

@@ -269,8 +269,9 @@ class Equilibrium:
 
     ``rotation`` is the body-to-tank matrix and ``anchor`` the body point put at the
     tank origin (tank = rotation (body - anchor)); ``cog_position`` is G in tank axes.
-    ``residual`` holds (ρV - m)/m and the horizontal offsets of B from G divided by
-    the body length (dimensionless).
+    ``residual`` holds (ρV - m)/m and the horizontal offsets z_B - z_G, x_B - x_G divided by
+    the body length (dimensionless); the offsets of a fixed heel or trim are carried by the
+    restraint and need not vanish.
     """
 
     draft: float

@@ -174,8 +174,14 @@ def sample_polygon(polygon: np.ndarray, dx: float, n_layers: int = 3) -> BodyPar
         all_nrm.append(normal[keep])
         all_layer.append(np.full(int(keep.sum()), k))
         if k == 0:
+            # a particle on a straight edge represents the surface point straight out along the edge normal;
+            # a particle at a mitred corner represents the hull vertex itself
+            offset = depth * outward[e_next]
+            at_vertex = np.zeros(len(pts), dtype=bool)
+            at_vertex[np.flatnonzero(np.r_[True, e_next[1:] != e_next[:-1]])] = True
+            offset[at_vertex] = poly[e_next[at_vertex]] - pts[at_vertex]
             all_vec.append(vec[keep])
-            all_off.append(depth * normal[keep])
+            all_off.append(offset[keep])
         else:
             all_vec.append(np.zeros((int(keep.sum()), 2)))
             all_off.append(np.zeros((int(keep.sum()), 2)))

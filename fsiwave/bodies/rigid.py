@@ -49,6 +49,15 @@ VELOCITY_COLUMNS = ("u", "v", "w", "roll_rate", "pitch_rate", "yaw_rate")
 _COLUMN_OF_DOF = {"surge": 0, "heave": 1, "sway": 2, "roll": 3, "pitch": 4, "yaw": 5}
 
 
+def _cross(a, b):
+    """Cross product of (..., 3) arrays (numpy's np.cross has a large per-call overhead)."""
+    a = np.asarray(a)
+    b = np.asarray(b)
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+
+
 def _angular_columns(vector3: np.ndarray) -> np.ndarray:
     """(about x, about z, about y) = (roll, pitch, yaw) components of a tank-axes angular vector."""
     return np.array([vector3[0], vector3[2], vector3[1]])
@@ -125,7 +134,8 @@ class RigidBody:
       layout: :class:`BodyParticles` in body axes; cog: centre of gravity in the same body axes (m);
       mass: kg (kg/m in 2D); inertia: (3, 3) tensor about G in body axes (kg m^2; in 2D only
       the zz entry, kg m, is used); position: tank position of G (m); rotation: body-to-tank
-      matrix of the initial attitude; dofs: free DOF names (2D: a subset of surge, heave, pitch);
+      matrix of the initial attitude; dofs: free DOF names (2D: a subset of surge, heave, pitch;
+      default: all DOFs of the dimension);
       springs: :class:`LinearSpring` list; prescribed: callable t -> (disp6, vel6, acc6) about the
       initial pose (e.g. :class:`ForcedOscillation`), which replaces the dynamics; gravity: m/s^2
       (magnitude, along -y); rho0: density of the fluid for the particle masses (kg/m^3);
@@ -135,13 +145,13 @@ class RigidBody:
     """
 
     def __init__(self, layout: BodyParticles, cog, mass: float, inertia, position, rotation=None, dim: int = 3,
-                 dofs=DOF_NAMES, springs=(), prescribed=None, gravity: float = 9.81, rho0: float = 1000.0,
+                 dofs=None, springs=(), prescribed=None, gravity: float = 9.81, rho0: float = 1000.0,
                  indices=None, group: int = 0, name: str = "body"):
         if dim not in (2, 3):
             raise ValueError(f"dim: must be 2 or 3, got {dim!r}")
         self.dim = dim
         self.name = name
-        dofs = tuple(dofs)
+        dofs = (DOFS_2D if dim == 2 else DOF_NAMES) if dofs is None else tuple(dofs)
         for d in dofs:
             if d not in DOF_NAMES:
                 raise ValueError(f"dofs: unknown DOF {d!r}; use names from {', '.join(DOF_NAMES)}")
@@ -297,8 +307,8 @@ class RigidBody:
         rp = quaternion_to_matrix(self.q)
         r = self._local @ rp.T
         pos = self.x + r
-        vel = self.v + np.cross(self.omega, r)
-        acc = self.accel + np.cross(self.alpha, r) + np.cross(self.omega, np.cross(self.omega, r))
+        vel = self.v + _cross(self.omega, r)
+        acc = self.accel + _cross(self.alpha, r) + _cross(self.omega, _cross(self.omega, r))
         d = self.dim
         return pos[:, :d].copy(), vel[:, :d].copy(), acc[:, :d].copy()
 
@@ -326,7 +336,7 @@ class RigidBody:
         rp = quaternion_to_matrix(self.q)
         r = self._local @ rp.T
         self.fluid_force = f3.sum(axis=0)
-        self.fluid_moment = np.cross(r, f3).sum(axis=0)
+        self.fluid_moment = _cross(r, f3).sum(axis=0)
         if self.prescribed is None:
             self._force_now, self._moment_now = self.total_force_and_moment()
             if self._pending_dt is not None:
@@ -368,7 +378,7 @@ class RigidBody:
         if not axes:
             return alpha
         inertia = self.inertia_tank
-        gyro = moment - np.cross(self.omega, inertia @ self.omega)
+        gyro = moment - _cross(self.omega, inertia @ self.omega)
         sub = inertia[np.ix_(axes, axes)]
         alpha[axes] = np.linalg.solve(sub, gyro[axes])
         return alpha
@@ -451,11 +461,11 @@ class RigidBody:
         offset = self._soff @ rp.T
         svec = self._svec @ rp.T
         if acceleration is None:
-            acc = self.accel + np.cross(self.alpha, r) + np.cross(self.omega, np.cross(self.omega, r))
+            acc = self.accel + _cross(self.alpha, r) + _cross(self.omega, _cross(self.omega, r))
         else:
             acc = np.zeros_like(r)
             acc[:, :self.dim] = acceleration
         g = np.array([0.0, -self.gravity, 0.0])
         p_surface = pressure + self.rho0 * np.einsum("ij,ij->i", g - acc, offset)
         df = -p_surface[:, None] * svec
-        return df.sum(axis=0), np.cross(r + offset, df).sum(axis=0)
+        return df.sum(axis=0), _cross(r + offset, df).sum(axis=0)

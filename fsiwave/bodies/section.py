@@ -20,7 +20,7 @@ def hull_section(mesh: trimesh.Trimesh, axis: str = "z", at: float = 0.0) -> np.
     ``axis="z"``: centreplane profile, 2D (x, y) = mesh (x, y).  ``axis="x"``:
     transverse section, 2D (x, y) = mesh (z, y).  Meshes built with vertices on
     the plane (a knife-edge stem or keel on the centreplane) are cut a hair
-    (1e-7 of the size) off the plane so that every cut crosses faces.  Raises
+    (1e-9 of the size) off the plane so that every cut crosses faces.  Raises
     ``ValueError`` naming ``axis``/``at`` when the plane misses the body or cuts
     it into several pieces.
     """
@@ -31,19 +31,19 @@ def hull_section(mesh: trimesh.Trimesh, axis: str = "z", at: float = 0.0) -> np.
     normal[k] = 1.0
     size = float(np.max(mesh.extents))
     offset = float(at)
-    if np.any(np.abs(mesh.vertices[:, k] - offset) < 1e-9 * size):
-        offset += 1e-7 * size
+    if np.any(np.abs(mesh.vertices[:, k] - offset) < 1e-10 * size):
+        offset += 1e-9 * size
     origin = np.zeros(3)
     origin[k] = offset
     segments = trimesh.intersections.mesh_plane(mesh, normal, origin)
     if len(segments) == 0:
         raise ValueError(f"at: the plane {axis} = {at} does not cut the hull (extent {mesh.bounds[:, k].tolist()})")
     columns = [0, 1] if axis == "z" else [2, 1]
-    loops = _chain(segments[:, :, columns], tol=1e-9 * size)
+    loops = _chain(segments[:, :, columns], tol=1e-11 * size)
     if len(loops) != 1:
         raise ValueError(f"at: the plane {axis} = {at} cuts the hull into {len(loops)} separate pieces; "
                          "a 2D body must be one simple polygon")
-    polygon = _simplify(loops[0], tol=1e-6 * size)
+    polygon = _simplify(loops[0], tol=2e-8 * size)
     if polygon_area(polygon) < 0:
         polygon = polygon[::-1]
     return polygon
