@@ -59,3 +59,24 @@ def test_builtin_default_is_a_valid_2d_pedal_tank():
     config = load_config(text=DEFAULT_TANK_TOML)
     assert config.tank.kind == "pedal" and config.tank.dim == 2
     assert config.run.periods - config.output.fit_periods >= config.wave.ramp_periods
+
+
+@pytest.mark.slow
+def test_small_run_writes_run_file_plots_and_summary(tmp_path, capsys):
+    from fsiwave.io import read_run
+
+    scene = tmp_path / "small.toml"
+    scene.write_text('[tank]\ndepth = 0.1\nlength = 1.0\n[wave]\nwavelength = 1.0\namplitude = 0.005\n'
+                     'ramp_periods = 1.0\n[sph]\ndx = 0.025\n[run]\nperiods = 3.0\n'
+                     '[output]\nprobes_x = [0.25, 0.75]\nfit_periods = 2.0\nsnapshot_every = 1.0\n')
+    out = tmp_path / "small.h5"
+    assert main(["tank", "--config", str(scene), "--out", str(out), "--plot", "--set", "sph.alpha=0.02"]) == 0
+    stdout = capsys.readouterr().out
+    for word in ("target amplitude", "theory amplitude", "measured amplitude", "particles", "particle-steps/s"):
+        assert word in stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["small.h5", "small.toml", "small_eta.png",
+                                                          "small_particles.png"]
+    run = read_run(out)
+    assert run.attrs["status"] == "complete" and run.attrs["steps"] > 0
+    assert "alpha = 0.02" in run.config_text  # the resolved scene, --set included
+    assert run.snapshot_times.size == 4  # every period and the final state
