@@ -153,3 +153,19 @@ def test_periodic_width_below_three_neighbour_cells_is_a_config_error():
 
     with pytest.raises(ConfigError, match="tank.width: periodic"):
         _scene("tank.dim=3", "tank.width=0.1", "sph.dx=0.025")
+
+
+def test_prescribed_orbit_diameter_lets_the_theory_predict_the_amplitude():
+    """ν = 0, ω̄ = 1: a circle of radius r under depth h gives η = r e^{kh} (inviscid deep-water gain)."""
+    scene = _scene("sph.alpha=0", "wave.pedal_diameter=0.01")
+    k = math.pi
+    assert scene.theory.x_b == pytest.approx(0.005) and scene.theory.y_b == pytest.approx(0.005)
+    assert scene.theory_amplitude == pytest.approx(0.005 * math.exp(k * 0.2), rel=1e-9)
+    assert scene.target_amplitude == scene.theory_amplitude
+
+
+def test_inviscid_free_wave_design_is_a_config_error():
+    from fsiwave.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="wave.mode"):
+        _scene("sph.alpha=0", "wave.mode='free-wave'", "wave.omega_bar=0")

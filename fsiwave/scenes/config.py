@@ -82,6 +82,8 @@ class WaveConfig:
                        "segments (rigid plates)", choices=("continuous", "segments"))
     segments: int = _key(8, "number of rigid bottom plates per wavelength when bottom = segments")
     ramp_periods: float = _key(3.0, "duration of the smooth start-up ramp of the wavemaker (periods)")
+    pedal_diameter: float = _key(0.0, "prescribed circular pedal orbit diameter (m); 0 = designed from the "
+                                 "amplitude (else the theory predicts the amplitude)")
 
 
 @dataclass(frozen=True)
@@ -389,7 +391,7 @@ def validate(config: Config) -> Config:
               "output.profile_points", "beach.slope", "paddle.thickness_layers")
     _non_negative(config, "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
                   "sph.delta", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
-                  "output.sample_dt", "output.snapshot_every", "paddle.stroke", "beach.length",
+                  "output.sample_dt", "output.snapshot_every", "paddle.stroke", "wave.pedal_diameter", "beach.length",
                   "beach.strength", "body.mass", "body.draft", "sweep.steepness")
     _need(sph.h_factor <= 3.0, "sph.h_factor", f"must be <= 3 (kernel support grows as h_factor^dim), got {sph.h_factor:g}")
     _need(sph.cfl <= 1.0, "sph.cfl", f"must be <= 1, got {sph.cfl:g}")
@@ -428,6 +430,8 @@ def validate(config: Config) -> Config:
         _need(abs(n_dx - round(n_dx)) <= 1e-6 * max(1.0, n_dx), "sph.dx",
               f"the periodic length {tank.length:g} m must be an integer number of spacings, "
               f"length / dx = {n_dx:.6g}")
+        _need(wave.pedal_diameter < tank.depth, "wave.pedal_diameter",
+              f"must be smaller than tank.depth = {tank.depth:g} m, got {wave.pedal_diameter:g}")
         if wave.bottom == "segments":
             plate = wave.wavelength / wave.segments
             _need(plate >= 2 * sph.dx, "wave.segments",

@@ -45,7 +45,7 @@ def _with(block: Particles, group: int, normal=None) -> Particles:
 
 def build(config: Config) -> Scene:
     """Assemble the pedal tank of a validated config: particles, solver parameters, bottom motion, theory."""
-    from fsiwave.theory import pedal_design, sph_effective_viscosity
+    from fsiwave.theory import PedalDesign, pedal_design, pedal_response, sph_effective_viscosity
 
     tank, wave, sph = config.tank, config.wave, config.sph
     dim, h, L, dx = tank.dim, tank.depth, tank.length, sph.dx
@@ -57,11 +57,22 @@ def build(config: Config) -> Scene:
     u_max = 2.0 * wave.amplitude * omega_guess
     c0 = sph.c0 if sph.c0 > 0 else sound_speed(h, u_max, GRAVITY)
     nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
-    design = pedal_design(h, wave.wavelength, wave.amplitude, omega=drive_frequency(config), nu=nu,
-                          mode=wave.mode, g=GRAVITY)
+    try:
+        design = pedal_design(h, wave.wavelength, wave.amplitude, omega=drive_frequency(config), nu=nu,
+                              mode=wave.mode, g=GRAVITY)
+    except ValueError as exc:  # e.g. an inviscid free-wave design, resonant and unbounded
+        raise ConfigError(f"wave.mode: {exc}") from None
     omega = float(design.omega)
+    if wave.pedal_diameter > 0:
+        # A prescribed circular orbit: the theory now predicts the amplitude instead of meeting a target.
+        radius = 0.5 * wave.pedal_diameter
+        response = pedal_response(h, wave.wavelength, omega, nu, radius, radius, GRAVITY)
+        design = PedalDesign(x_b=complex(radius), y_b=complex(radius), omega=omega, k=k, h=h,
+                             wavelength=wave.wavelength, amplitude=float(abs(response.eta)), nu=nu, mode=wave.mode,
+                             response=response)
     period = 2 * math.pi / omega
     theory_amplitude = float(abs(design.response.eta))
+    target_amplitude = theory_amplitude if wave.pedal_diameter > 0 else wave.amplitude
     x_b, y_b = complex(design.x_b), complex(design.y_b)
 
     support = 2.0 * smoothing
@@ -127,7 +138,7 @@ def build(config: Config) -> Scene:
         "n_fluid": int(fluid.n), "n_bottom": int(bottom.n),
     }
     return Scene(config=config, particles=particles, params=params, driven=(motion,), omega=omega, period=period,
-                 t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=wave.amplitude,
+                 t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=target_amplitude,
                  theory_amplitude=theory_amplitude, theory=design,
                  probe_z=0.5 * tank.width if dim == 3 else None, still_level=0.0,
                  level_x=(np.arange(n_level) + 0.5) * L / n_level,
