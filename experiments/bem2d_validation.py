@@ -6,6 +6,7 @@
 3. A rectangular section (beam 0.4 m, draft 0.1 m, depth 0.5 m): energy and Haskind identities,
    reciprocity, sensitivity to the truncation distance, across frequencies.
 4. RAOs of a box profile (L = 1 m) against λ/L: CSV and figure under out/bem2d/ (git-ignored).
+5. Haskind-Newman relation B_ii = |X_i|²/(2ρ g c_g) for the rectangle at kB = 8 against panel density.
 
 Run: python experiments/bem2d_validation.py [--quick]
 """
@@ -118,6 +119,20 @@ def box_profile_rao(out_dir, n):
               f"pitch/ka {p.pitch_amplitude:6.3f} ({p.pitch_phase:+7.1f}°)")
 
 
+def haskind_newman_convergence():
+    beam, draft, depth, k = 0.4, 0.1, 0.5, 20.0
+    mass = RHO * beam * draft
+    omega = np.sqrt(G * k * np.tanh(k * depth))
+    c_g = 0.5 * omega / k * (1 + 2 * k * depth / np.sinh(2 * k * depth))
+    print("\n5. Haskind-Newman B_ii = |X_i|²/(2ρ g c_g), rectangle at kB = 8: relative misfit %")
+    print(f"{'ppw':>4} {'panels':>6} {'surge':>7} {'heave':>7} {'pitch':>7}")
+    for ppw in (40, 80, 160):
+        res = bem2d.section_rao(bem2d.rectangle(beam, draft, 0.1), omega, depth, mass, (0.0, -0.02),
+                                mass * (0.35 * beam) ** 2, panels_per_wavelength=ppw)
+        mis = [100 * (abs(res.exciting_force[i]) ** 2 / (2 * RHO * G * c_g) / res.damping[i, i] - 1) for i in range(3)]
+        print(f"{ppw:4d} {res.panel_count:6d} {mis[0]:+7.2f} {mis[1]:+7.2f} {mis[2]:+7.2f}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer frequencies")
@@ -127,6 +142,7 @@ def main():
     convergence_table()
     box_identities(np.array([2.0, 5.0, 10.0, 20.0] if args.quick else [1.0, 2.0, 5.0, 8.0, 10.0, 15.0, 20.0]))
     box_profile_rao(ROOT / "out" / "bem2d", 8 if args.quick else 24)
+    haskind_newman_convergence()
 
 
 if __name__ == "__main__":

@@ -233,3 +233,16 @@ def test_held_surge_and_springs():
         _box(omega, dofs=("sway",))
     with pytest.raises(ValueError, match="springs"):
         _box(omega, springs={"heave": -1.0})
+
+
+def test_haskind_newman_relation_links_diffraction_and_radiation(box_sweep):
+    # symmetric section, each mode radiates equally to both sides: B_ii = |X_i|² / (2 ρ g c_g)
+    k = box_sweep.k
+    depth = BOX["depth"]
+    c_g = 0.5 * box_sweep.omega / k * (1 + 2 * k * depth / np.sinh(2 * k * depth))
+    # kB <= 4 here; at kB = 8 (k = 20) the misfit is 0.2 / 1.9 / 3.2 % (surge/heave/pitch) at these
+    # 80 panels per wavelength and shrinks about 3x per halving of the panels (experiments/bem2d_validation.py)
+    short = k <= 10.0
+    for i in range(3):
+        from_force = np.abs(box_sweep.exciting_force[short, i]) ** 2 / (2 * RHO * G * c_g[short])
+        np.testing.assert_allclose(from_force, box_sweep.damping[short, i, i], rtol=0.02)
