@@ -126,3 +126,19 @@ def test_rejects_nan_nonuniform_and_shape_mismatch():
         fit_harmonic(t, signal[:-1], OMEGA)
     with pytest.raises(ValueError, match="n_periods"):
         fit_last_periods(t, signal, OMEGA, 50)
+
+
+from hypothesis import given, settings, strategies as st
+
+
+@settings(max_examples=40, deadline=None)
+@given(amp=st.floats(1e-4, 10.0), phase=st.floats(-3.1, 3.1), mean=st.floats(-1.0, 1.0),
+       periods=st.floats(1.5, 20.0), per_period=st.integers(8, 80), t0=st.floats(-50.0, 50.0))
+def test_any_sinusoid_recovered(amp, phase, mean, periods, per_period, t0):
+    period = 2 * np.pi / OMEGA
+    n = int(periods * per_period)
+    t = t0 + np.arange(n) * period / per_period
+    fit = fit_harmonic(t, amp * np.cos(OMEGA * t - phase) + mean, OMEGA)
+    assert fit.amplitude == pytest.approx(amp, rel=1e-8)
+    assert abs(np.angle(np.exp(1j * (fit.phase - phase)))) < 1e-8
+    assert fit.mean == pytest.approx(mean, abs=1e-8 * max(1.0, amp))

@@ -246,3 +246,14 @@ def test_haskind_newman_relation_links_diffraction_and_radiation(box_sweep):
     for i in range(3):
         from_force = np.abs(box_sweep.exciting_force[short, i]) ** 2 / (2 * RHO * G * c_g[short])
         np.testing.assert_allclose(from_force, box_sweep.damping[short, i, i], rtol=0.02)
+
+
+def test_polygon_orientation_and_start_vertex_do_not_matter():
+    omega = np.sqrt(G * 6.0 * np.tanh(6.0 * BOX["depth"]))
+    poly = bem2d.rectangle(0.4, 0.1, freeboard=0.1)
+    kw = dict(depth=BOX["depth"], mass=40.0, cog=(0.0, -0.02), inertia_pitch=1.0)
+    ref = bem2d.section_rao(poly, omega, **kw)
+    for variant in (poly[::-1], np.roll(poly, 1, axis=0), np.vstack([poly, poly[:1]])):
+        other = bem2d.section_rao(variant, omega, **kw)
+        np.testing.assert_allclose(other.added_mass, ref.added_mass, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(other.rao, ref.rao, rtol=1e-9, atol=1e-12)
