@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from fsiwave.analysis.rao import (CSV_COLUMNS, RAOPoint, incident_from_probe, incident_from_separation,
-                                  motion_rao, points_from_section, read_rao_csv, write_rao_csv)
+                                  motion_rao, motion_rao_from_columns, points_from_section, read_rao_csv,
+                                  write_rao_csv)
 from fsiwave.analysis.reflection import separate_two_probes, wavenumber
 from fsiwave.theory import bem2d
 
@@ -103,3 +104,14 @@ def test_bad_input_named(tmp_path):
     path.write_text("omega,period\n1,2\n")
     with pytest.raises(ValueError, match="missing CSV column"):
         read_rao_csv(path)
+
+
+def test_from_recorder_columns():
+    h_rao, p_rao, s_rao = 0.9 * np.exp(0.3j), 1.1 * np.exp(1.4j), 0.4 * np.exp(-2.0j)
+    t, k, heave, pitch, surge = _records(h_rao, p_rao, s_rao)
+    motion = np.zeros((t.size, 6))
+    motion[:, 0], motion[:, 1], motion[:, 4] = surge, heave, pitch
+    res = motion_rao_from_columns(t, motion, OMEGA, A_WAVE * np.exp(1j * k * X_BODY), DEPTH)
+    assert (res.heave, res.pitch, res.surge) == pytest.approx((h_rao, p_rao, s_rao), abs=1e-9)
+    with pytest.raises(ValueError, match="motion"):
+        motion_rao_from_columns(t, motion[:, :3], OMEGA, A_WAVE, DEPTH)

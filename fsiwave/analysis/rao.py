@@ -32,7 +32,11 @@ from fsiwave.analysis.harmonics import HarmonicFit, fit_harmonic
 from fsiwave.analysis.reflection import ReflectionResult, wavenumber
 
 __all__ = ["RAOPoint", "CSV_COLUMNS", "MotionRAO", "incident_from_probe", "incident_from_separation",
-           "motion_rao", "points_from_section", "write_rao_csv", "read_rao_csv"]
+           "motion_rao", "motion_rao_from_columns", "MOTION_COLUMNS", "points_from_section", "write_rao_csv",
+           "read_rao_csv"]
+
+MOTION_COLUMNS = ("x", "y", "z", "roll", "pitch", "yaw")
+"""Column order of the body recorder's ``motion`` array (G position in m, attitude angles in rad)."""
 
 
 @dataclass(frozen=True)
@@ -185,6 +189,22 @@ def motion_rao(t, heave, pitch, omega, incident, depth, surge=None, g=9.81, t_st
         surge=None if surge_fit is None else surge_fit.complex_amplitude / incident,
         heave_fit=heave_fit, pitch_fit=pitch_fit, surge_fit=surge_fit,
         fit_residual=float(max(f.residual for f in fits)), steady=all(bool(f.steady) for f in fits))
+
+
+def motion_rao_from_columns(t, motion, omega, incident, depth, g=9.81, t_start=None, t_end=None,
+                            columns=MOTION_COLUMNS, **kwargs) -> MotionRAO:
+    """:func:`motion_rao` from a body-recorder ``motion`` array (n_t, 6) whose columns are named by
+    ``columns`` (default x, y, z, roll, pitch, yaw): surge = x, heave = y, pitch = pitch."""
+    motion = np.asarray(motion, dtype=float)
+    columns = tuple(columns)
+    if motion.ndim != 2 or motion.shape[1] != len(columns):
+        raise ValueError(f"motion must have shape (n_t, {len(columns)}) for columns {columns}, got {motion.shape}")
+    for name in ("x", "y", "pitch"):
+        if name not in columns:
+            raise ValueError(f"columns must include {name!r}, got {columns}")
+    col = {name: motion[:, i] for i, name in enumerate(columns)}
+    return motion_rao(t, col["y"], col["pitch"], omega, incident, depth, surge=col["x"], g=g, t_start=t_start,
+                      t_end=t_end, **kwargs)
 
 
 def points_from_section(result, method: str = "bem2d", wall_seconds: float = 0.0) -> list[RAOPoint]:
