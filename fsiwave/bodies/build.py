@@ -309,3 +309,37 @@ def _solid_inertia(mesh: trimesh.Trimesh, mass, cog):
     about_centroid = np.asarray(mesh.moment_inertia) * density_scale / float(mesh.density)
     d = np.asarray(cog) - centroid
     return about_centroid + mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
+
+
+def outside_body(body: RigidBody, points, clearance: float = 0.0) -> np.ndarray:
+    """Boolean mask of the ``points`` (m, dim) that lie outside the body's hull by at least ``clearance`` (m).
+
+    Uses the body's outline at its current pose (``body.outline``: polygon in 2D, mesh in 3D,
+    as set by :func:`body_from_config`); scenes use it to carve the fluid lattice around a
+    body.  With fluid on the lattice of cell centres and the hull surface on cell faces,
+    ``clearance`` = 0.25 dx keeps exactly the cells outside the hull.
+    """
+    from .particles import _distance_to_polyline, _point_in_polygon, winding_number
+
+    points = np.asarray(points, dtype=float)
+    if points.ndim != 2 or points.shape[1] != body.dim:
+        raise ValueError(f"points: expected shape (m, {body.dim}), got {points.shape}")
+    outline = getattr(body, "outline", None)
+    if outline is None:
+        raise ValueError("body: has no outline (build it with body_from_config)")
+    rotation = body.rotation
+    cog = body._cog_body
+    if body.dim == 2:
+        placed = body.x[:2] + (np.asarray(outline) - cog[:2]) @ rotation[:2, :2].T
+        inside = _point_in_polygon(points, placed)
+        near = _distance_to_polyline(points, placed) < clearance if clearance > 0 else np.zeros(len(points), bool)
+        return ~inside & ~near
+    vertices = body.x + (np.asarray(outline.vertices) - cog) @ rotation.T
+    triangles = vertices[np.asarray(outline.faces)]
+    inside = winding_number(points, triangles) > 0.5
+    if clearance > 0:
+        from scipy.spatial import cKDTree
+
+        near = cKDTree(body.positions()).query(points)[0] < clearance + 0.5 * body.layout.dx
+        return ~inside & ~near
+    return ~inside

@@ -186,6 +186,8 @@ class RigidBody:
         self.layout = layout
         self.group = int(group)
         cog = np.asarray(cog, dtype=float)
+        self._cog_body = np.zeros(3)
+        self._cog_body[:cog.shape[0]] = cog
         local = np.zeros((layout.n, 3))
         local[:, :dim] = layout.positions - cog[:dim]
         normals = np.zeros((layout.n, 3))

@@ -1,0 +1,80 @@
+"""A 2D still-water tank with one floating (or fixed) body, shared by the body experiments and tests.
+
+Periodic channel 0 <= x < length, depth h, fixed bottom wall layers, fluid on the
+lattice of cell centres carved around the body, the body from
+``fsiwave.bodies.body_from_config``.  Run as a script for a quick look:
+``python experiments/body_tank.py``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fsiwave.bodies import body_from_config, outside_body
+from fsiwave.sph import WALL, Particles, SPHParams, Solver, fluid_block, sound_speed, wall_block
+
+G = 9.81
+RHO0 = 1000.0
+
+
+def box_polygon(breadth: float, height: float) -> np.ndarray:
+    """Counter-clockwise rectangle breadth (x) by height (y) with its keel at y = 0, centred on x = 0 (m)."""
+    return np.array([[-breadth / 2, 0.0], [breadth / 2, 0.0], [breadth / 2, height], [-breadth / 2, height]])
+
+
+def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | None = None, alpha: float = 0.02,
+               delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None, **body_kwargs):
+    """Particles, solver parameters and the body of a periodic still-water tank (SI units).
+
+    ``mesh`` and ``body_kwargs`` go to ``body_from_config`` (dim = 2); the body is placed at
+    ``x_body`` (default mid-tank) at its equilibrium; fluid particles inside the hull (clearance
+    dx/4 from its surface) are removed.  Returns (particles, params, body).
+    """
+    x_body = length / 2 if x_body is None else x_body
+    c0 = sound_speed(depth, 0.0, G)
+    params_probe = SPHParams(dim=2, dx=dx, c0=c0, gravity=(0.0, -G), domain_min=(0.0, -depth - 1.0),
+                             domain_max=(length, headroom), periodic=(True, False))
+    layers = params_probe.wall_layers
+    body = body_from_config(mesh, x=x_body, dofs=dofs, dim=2, dx=dx, rho0=RHO0, g=G, n_layers=layers,
+                            tank=((0.0, -depth + dx), (length, headroom)), **body_kwargs)
+    fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
+    keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
+    fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
+                      mass=fluid.mass[keep], kind=fluid.kind[keep])
+    bottom = wall_block((0.0, -depth - layers * dx), (length, -depth), dx, RHO0, kind=WALL)
+    bottom.normal[:, 1] = 1.0
+    solid = body.particles()
+    particles = Particles.concatenate([fluid, bottom, solid])
+    body.place_indices(fluid.n + bottom.n)
+    params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
+                       domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
+                       periodic=(True, False), threads=threads)
+    return particles, params, body
+
+
+def run(particles, params, body, t_end: float, every: int = 10):
+    """Advance a solver with ``body`` as its driven group to ``t_end`` (s); returns (time, motion, fluid_force, solver)."""
+    from fsiwave.bodies import BodyRecorder
+
+    body.recorder = BodyRecorder(every=every)
+    solver = Solver(particles, params, driven=[body])
+    solver.advance(t_end)
+    data = body.recorder.arrays()
+    return data["time"], data["motion"], data["fluid_force"], solver
+
+
+if __name__ == "__main__":
+    import time
+
+    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=0.02, length=2.0, depth=0.4, draft=0.1,
+                                         cog=(0.0, 0.1))
+    print(f"particles {particles.n}, body {body.layout.n}, draft {body.hydrostatics.draft}")
+    start = time.time()
+    t, m, f, solver = run(particles, params, body, 1.0)
+    wall = time.time() - start
+    print(f"{solver.n_steps} steps in {wall:.1f} s ({particles.n * solver.n_steps / wall:.3g} particle-steps/s)")
+    y0 = body.hydrostatics.cog_position[1]
+    for k in range(0, len(t), max(1, len(t) // 20)):
+        print(f"t={t[k]:.3f}  heave={m[k, 1] - y0:+.5f}  pitch={math.degrees(m[k, 4]):+.4f} deg  Fy={f[k, 1]:.2f}")
