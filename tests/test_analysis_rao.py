@@ -115,3 +115,13 @@ def test_from_recorder_columns():
     assert (res.heave, res.pitch, res.surge) == pytest.approx((h_rao, p_rao, s_rao), abs=1e-9)
     with pytest.raises(ValueError, match="motion"):
         motion_rao_from_columns(t, motion[:, :3], OMEGA, A_WAVE, DEPTH)
+
+
+def test_given_wavenumber_overrides_dispersion():
+    k_deep = OMEGA ** 2 / 9.81
+    t, k, heave, pitch, surge = _records(1.0, 1.0, 1.0)
+    inc = A_WAVE * np.exp(1j * k * X_BODY)
+    res = motion_rao(t, heave, pitch, OMEGA, inc, DEPTH, k=k_deep)
+    assert res.k == k_deep and res.pitch == pytest.approx(k / k_deep, rel=1e-9)
+    with pytest.raises(ValueError, match="k must"):
+        motion_rao(t, heave, pitch, OMEGA, inc, DEPTH, k=-1.0)

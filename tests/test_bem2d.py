@@ -251,9 +251,27 @@ def test_haskind_newman_relation_links_diffraction_and_radiation(box_sweep):
 def test_polygon_orientation_and_start_vertex_do_not_matter():
     omega = np.sqrt(G * 6.0 * np.tanh(6.0 * BOX["depth"]))
     poly = bem2d.rectangle(0.4, 0.1, freeboard=0.1)
-    kw = dict(depth=BOX["depth"], mass=40.0, cog=(0.0, -0.02), inertia_pitch=1.0)
+    kw = dict(depth=BOX["depth"], mass=40.0, cog=(0.0, -0.02), inertia_pitch=1.0, panels_per_wavelength=30)
     ref = bem2d.section_rao(poly, omega, **kw)
     for variant in (poly[::-1], np.roll(poly, 1, axis=0), np.vstack([poly, poly[:1]])):
         other = bem2d.section_rao(variant, omega, **kw)
         np.testing.assert_allclose(other.added_mass, ref.added_mass, rtol=1e-9, atol=1e-9)
         np.testing.assert_allclose(other.rao, ref.rao, rtol=1e-9, atol=1e-12)
+
+
+def test_pedal_incident_wave_matches_airy_in_deep_water_only():
+    poly = bem2d.rectangle(0.4, 0.1, freeboard=0.1)
+    kw = dict(mass=40.0, cog=(0.0, -0.02), inertia_pitch=40.0 * 0.14 ** 2)
+    omega = np.sqrt(G * 6.0)  # deep-water k = 6 rad/m
+    deep_tank = [bem2d.section_rao(poly, omega, 1.5, incident=inc, truncation=2.0, **kw)
+                 for inc in ("airy", "deep")]
+    # kh = 9: cosh k(y+h)/cosh kh = e^{ky} to 1e-7 and tanh kh = 1: the two incident waves coincide
+    np.testing.assert_allclose(deep_tank[1].rao, deep_tank[0].rao, rtol=1e-4, atol=1e-6)
+    assert deep_tank[1].k == pytest.approx(6.0) and np.isnan(deep_tank[1].exciting_force_haskind).all()
+    omega = np.sqrt(G * 3.0)
+    shallow = [bem2d.section_rao(poly, omega, 0.3, incident=inc, **kw) for inc in ("airy", "deep")]
+    assert shallow[1].k == pytest.approx(3.0)
+    assert shallow[0].k > 3.0 * 1.05  # finite-depth dispersion: a shorter wave at the same ω
+    assert abs(abs(shallow[1].rao[1]) / abs(shallow[0].rao[1]) - 1) > 0.03
+    with pytest.raises(ValueError, match="incident"):
+        bem2d.section_rao(poly, omega, 0.3, incident="pedal", **kw)

@@ -107,13 +107,22 @@ def read_rao_csv(path) -> list[RAOPoint]:
     return out
 
 
-def incident_from_probe(t, eta, probe_x, body_x, omega, depth, g=9.81, t_start=None, t_end=None):
+def _incident_k(omega, depth, g, k):
+    if k is not None:
+        if not np.isfinite(k) or k <= 0:
+            raise ValueError(f"k must be a positive wavenumber (rad/m), got {k}")
+        return float(k)
+    return float(wavenumber(omega, depth, g))
+
+
+def incident_from_probe(t, eta, probe_x, body_x, omega, depth, g=9.81, t_start=None, t_end=None, k=None):
     """Complex incident amplitude (m) at the body centre ``body_x`` (m) from a surface-elevation record
     ``eta`` (m, (n_t,)) at ``probe_x`` (m) of a body-free run of a progressive wave, fitted at ``omega``
-    (rad/s) over [t_start, t_end] (s) and moved by e^{ik(x_b - x_p)} with k from depth ``depth`` (m).
-    Returns (complex amplitude, HarmonicFit)."""
+    (rad/s) over [t_start, t_end] (s) and moved by e^{ik(x_b - x_p)} with k from depth ``depth`` (m), or
+    the given ``k`` (rad/m; a pedal tank's wave obeys the deep-water k = ω²/g, or 2πn/L of the periodic
+    tank). Returns (complex amplitude, HarmonicFit)."""
     fit = fit_harmonic(t, eta, omega, t_start=t_start, t_end=t_end)
-    k = float(wavenumber(omega, depth, g))
+    k = _incident_k(omega, depth, g, k)
     return fit.complex_amplitude * np.exp(1j * k * (float(body_x) - float(probe_x))), fit
 
 
@@ -164,19 +173,20 @@ class MotionRAO:
 
 
 def motion_rao(t, heave, pitch, omega, incident, depth, surge=None, g=9.81, t_start=None, t_end=None,
-               steady_tolerance=0.05) -> MotionRAO:
+               steady_tolerance=0.05, k=None) -> MotionRAO:
     """RAOs from body-motion histories over the steady window [t_start, t_end] (s).
 
     ``t`` (s, (n_t,)); ``heave`` (m, vertical position of G; any constant offset is fitted away);
     ``pitch`` (rad, counter-clockwise positive); ``surge`` (m, optional; fitted with a linear drift,
     as a free body in waves drifts); ``omega`` (rad/s); ``incident`` complex incident amplitude (m) at
     the body centre (see :func:`incident_from_probe`, :func:`incident_from_separation`); ``depth`` (m)
-    for the wavenumber. Raises ValueError for a zero incident amplitude or bad records.
+    for the wavenumber of the incident wave, or ``k`` (rad/m) to give it directly (pedal tanks: the
+    deep-water k = ω²/g). Raises ValueError for a zero incident amplitude or bad records.
     """
     incident = complex(incident)
     if not np.isfinite(incident) or abs(incident) == 0:
         raise ValueError(f"incident must be a non-zero complex wave amplitude (m), got {incident}")
-    k = float(wavenumber(omega, depth, g))
+    k = _incident_k(omega, depth, g, k)
     kw = dict(t_start=t_start, t_end=t_end, steady_tolerance=steady_tolerance)
     heave_fit = fit_harmonic(t, heave, omega, **kw)
     pitch_fit = fit_harmonic(t, pitch, omega, **kw)

@@ -292,13 +292,14 @@ class SectionRAO:
     radiated wave amplitudes; ``rao`` (m/m, m/m, rad/m) complex motion per unit incident amplitude, phases
     relative to the incident crest at x_G; ``pitch_per_ka`` = rao[2]/k (-); ``reflection``, ``transmission``
     complex far-field coefficients of the fixed section; ``radiated_left``/``radiated_right`` complex
-    far-field wave amplitudes (m per m/s of body velocity, referred to x_G); ``k`` (rad/m), ``wavelength``
-    (m); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``meshes`` (the panel mesh used, one per
+    far-field wave amplitudes (m per m/s of body velocity, referred to x_G); ``k`` (rad/m) and
+    ``wavelength`` (m) of the incident wave; ``k_radiated`` (rad/m) of the body's own waves (finite depth); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``meshes`` (the panel mesh used, one per
     frequency for an array ``omega``).
     """
 
     omega: np.ndarray | float
     k: np.ndarray | float
+    k_radiated: np.ndarray | float
     wavelength: np.ndarray | float
     added_mass: np.ndarray
     damping: np.ndarray
@@ -365,7 +366,7 @@ def _check_positive(name, value):
 
 def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
                 panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5, dofs=MODES,
-                springs=None) -> SectionRAO:
+                springs=None, incident="airy") -> SectionRAO:
     """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.
 
     ``polygon`` (m, (n, 2), closed, tank axes, still water y = 0), ``omega`` (rad/s, scalar or array),
@@ -378,10 +379,16 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
     share one mesh sized for the shortest of them. ``dofs``: the free modes (subset of "surge", "heave",
     "pitch"; the others are held, RAO 0); ``springs``: {mode: stiffness} of linear moorings about the rest
     position (N/m per m for translations, N·m/rad per m for pitch), added to the hydrostatic
-    stiffness. Returns :class:`SectionRAO`
+    stiffness. ``incident``: "airy" (the finite-depth wave over a rigid bottom) or "deep" (the pedal
+    wavemaker design: the deep-water wave φ_I ∝ e^{ky}, k = ω²/g, sustained by the prescribed bottom
+    motion, while the body's radiated and scattered waves see a rigid bottom at ``depth``; the Haskind
+    variants are then NaN and |R|²+|T|² need not be 1). Returns :class:`SectionRAO`
     (see the module docstring for conventions). Raises ValueError naming a bad argument.
     """
     scalar = np.ndim(omega) == 0
+    if incident not in ("airy", "deep"):
+        raise ValueError(f"incident must be 'airy' or 'deep', got {incident!r}")
+    deep_incident = incident == "deep"
     omegas = np.atleast_1d(np.asarray(omega, dtype=float))
     if omegas.ndim != 1 or not np.all(np.isfinite(omegas)) or np.any(omegas <= 0):
         raise ValueError(f"omega must be positive finite angular frequencies (rad/s), got {omega}")
@@ -448,7 +455,7 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         far_size = max(lam_min / panels_per_wavelength, body_size)
         trunc = max(4.0 * depth, lam_min) if truncation is None else float(truncation)
         mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth)
-        solved = _solve_band(mesh, omegas[band], ks[band], depth, cog, rho, g)
+        solved = _solve_band(mesh, omegas[band], ks[band], depth, cog, rho, g, deep_incident)
         for j, iw in enumerate(band):
             meshes[iw] = mesh
             for name, value in solved.items():
@@ -462,13 +469,14 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
                 sub = np.ix_(free, free)
                 out["rao"][iw, free] = np.linalg.solve(impedance[sub], out["exciting_force"][iw, free])
 
-    pitch_per_ka = out["rao"][:, 2] / ks
+    k_incident = omegas ** 2 / g if deep_incident else ks
+    pitch_per_ka = out["rao"][:, 2] / k_incident
 
     def pick(a):
         return a[0] if scalar else a
 
     return SectionRAO(
-        omega=pick(omegas), k=pick(ks), wavelength=pick(2 * np.pi / ks),
+        omega=pick(omegas), k=pick(k_incident), wavelength=pick(2 * np.pi / k_incident), k_radiated=pick(ks),
         added_mass=pick(out["added_mass"]), damping=pick(out["damping"]),
         damping_farfield=pick(out["damping_farfield"]), exciting_force=pick(out["exciting_force"]),
         exciting_force_haskind=pick(out["exciting_force_haskind"]),
@@ -479,7 +487,7 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         meshes=meshes[0] if scalar else tuple(meshes))
 
 
-def _solve_band(mesh, omegas, ks, depth, cog, rho, g):
+def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False):
     """Radiation (3 modes) and diffraction on one mesh for several frequencies (rad/s) and wavenumbers."""
     single, double = influence_matrices(mesh.mid, mesh)
     base = 0.5 * np.eye(len(mesh.length)) - double
@@ -511,10 +519,16 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g):
         # incident wave of unit amplitude, crest at x_G at t = 0
         amp_phi = -1j * g / w
         cosh_kh = np.cosh(k * depth)
-        phase = np.exp(1j * k * (mb[:, 0] - cog[0]))
-        phi_inc = amp_phi * np.cosh(k * (mb[:, 1] + depth)) / cosh_kh * phase
-        grad_inc = np.stack([1j * k * phi_inc,
-                             amp_phi * k * np.sinh(k * (mb[:, 1] + depth)) / cosh_kh * phase], axis=1)
+        if deep_incident:
+            # the pedal-wavemaker design: the deep-water wave, sustained by the driven bottom
+            k_inc = big_k
+            phi_inc = amp_phi * np.exp(k_inc * mb[:, 1]) * np.exp(1j * k_inc * (mb[:, 0] - cog[0]))
+            grad_inc = np.stack([1j * k_inc * phi_inc, k_inc * phi_inc], axis=1)
+        else:
+            phase = np.exp(1j * k * (mb[:, 0] - cog[0]))
+            phi_inc = amp_phi * np.cosh(k * (mb[:, 1] + depth)) / cosh_kh * phase
+            grad_inc = np.stack([1j * k * phi_inc,
+                                 amp_phi * k * np.sinh(k * (mb[:, 1] + depth)) / cosh_kh * phase], axis=1)
         dn_inc = np.sum(grad_inc * nb, axis=1)
         rhs_flux = np.zeros((len(mesh.length), 4), dtype=complex)
         rhs_flux[body, :3] = gen_normal
@@ -529,6 +543,8 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g):
         out["exciting_force"][iw] = 1j * w * rho * np.einsum("bi,b->i", gen_normal, (phi_inc + phi_sca) * lb)
         out["exciting_force_haskind"][iw] = 1j * w * rho * np.einsum(
             "b,bi->i", lb, phi_inc[:, None] * gen_normal - phi_rad * dn_inc[:, None])
+        if deep_incident:  # the incident wave does not meet the rigid-bottom condition: no Haskind relation
+            out["exciting_force_haskind"][iw] = np.nan
 
         # far field: project the wall potential on the propagating mode Z0 = cosh k(y+h)/cosh kh
         norm_z0 = (2 * k * depth + np.sinh(2 * k * depth)) / (4 * k * cosh_kh ** 2)
@@ -552,6 +568,8 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g):
         # Haskind in the far field: X_i = 2ωρk (-ig/ω) e^{ik(x_L - x_G)} a_left,i ∫Z0² (unit amplitude)
         out["exciting_force_farfield"][iw] = (2 * w * rho * k * amp_phi * norm_z0 *
                                               np.exp(1j * k * (mesh.x_left - cog[0])) * a_left[:3])
+        if deep_incident:
+            out["exciting_force_farfield"][iw] = np.nan
         # scattered wave amplitudes → reflection and transmission of the fixed section
         sca_left = 1j * w / g * a_left[3] * np.exp(-1j * k * (cog[0] - mesh.x_left))
         sca_right = 1j * w / g * a_right[3] * np.exp(1j * k * (cog[0] - mesh.x_right))
