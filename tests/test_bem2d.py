@@ -275,3 +275,45 @@ def test_pedal_incident_wave_matches_airy_in_deep_water_only():
     assert abs(abs(shallow[1].rao[1]) / abs(shallow[0].rao[1]) - 1) > 0.03
     with pytest.raises(ValueError, match="incident"):
         bem2d.section_rao(poly, omega, 0.3, incident="pedal", **kw)
+
+
+def _periodic_harmonic_error(size):
+    # u = e^{iκx} cosh κ(y + h) is harmonic, periodic over L = 2·2π/κ, with u_y = 0 on the bottom; impose
+    # ∂u/∂n = K'u + (u_y - K'u) on y = 0 with K' = 4.5 /m, between the tank's sloshing values
+    # κ_m tanh κ_m h (2.9 and 6.3 /m), so that the discrete problem is well conditioned
+    depth, length, k_robin = 0.5, 2.0, 4.5
+    kappa = 2 * np.pi * 2 / length
+    mesh = bem2d.section_mesh(bem2d.rectangle(0.4, 0.1), depth, size, size, None, growth=1.0,
+                              x_limits=(-0.5 * length, 0.5 * length))
+    single, double = bem2d.influence_matrices(mesh.mid, mesh)
+    x, y = mesh.mid[:, 0], mesh.mid[:, 1]
+    u = np.exp(1j * kappa * x) * np.cosh(kappa * (y + depth))
+    grad = np.stack([1j * kappa * u, kappa * np.exp(1j * kappa * x) * np.sinh(kappa * (y + depth))], axis=1)
+    un = np.sum(grad * mesh.normal, axis=1)
+    surface = mesh.kind == mesh.FREE_SURFACE
+    robin = np.where(surface, k_robin, 0.0)
+    flux = np.where(surface, un - k_robin * u, np.where(mesh.kind == mesh.BODY, un, 0.0))[:, None]
+    phi = bem2d.solve_boundary_problem(mesh, single, double, robin, flux, periodic=True)[:, 0]
+    return np.max(np.abs(phi - u)) / np.max(np.abs(u))
+
+
+def test_periodic_solver_reproduces_a_periodic_harmonic_function():
+    coarse, fine = _periodic_harmonic_error(0.04), _periodic_harmonic_error(0.02)
+    # constant panels, midpoint collocation: first order near the corners (5.0e-2, 2.5e-2 measured)
+    assert fine < 0.6 * coarse
+    assert fine < 0.03
+
+
+def test_periodic_tank_has_no_radiation_damping_and_long_wave_limit():
+    poly = bem2d.rectangle(0.4, 0.1, freeboard=0.1)
+    kw = dict(mass=40.0, cog=(0.0, -0.02), inertia_pitch=40.0 * 0.14 ** 2, incident="deep")
+    wavelength = 10.0
+    omega = np.sqrt(G * 2 * np.pi / wavelength)
+    tank = bem2d.section_rao(poly, omega, 0.5, tank_length=2 * wavelength, **kw)
+    # no energy can leave a closed periodic tank
+    assert np.all(np.abs(np.diag(tank.damping)) < 1e-9 * np.abs(np.diag(tank.added_mass)))
+    # long waves, far from the tank's resonances (k_radiated = 1.9 k): as in open water
+    open_water = bem2d.section_rao(poly, omega, 0.5, **kw)
+    np.testing.assert_allclose(tank.rao[1:], open_water.rao[1:], rtol=0.01)
+    with pytest.raises(ValueError, match="whole number"):
+        bem2d.section_rao(poly, omega, 0.5, tank_length=1.5 * wavelength, **kw)

@@ -44,7 +44,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["SectionRAO", "PanelMesh", "section_rao", "section_mesh", "hydrostatics", "rectangle", "semicircle"]
+__all__ = ["SectionRAO", "PanelMesh", "section_rao", "section_mesh", "hydrostatics", "rectangle", "semicircle",
+           "influence_matrices", "solve_boundary_problem"]
 
 MODES = ("surge", "heave", "pitch")
 
@@ -209,16 +210,24 @@ class PanelMesh:
         return int(np.sum(self.kind == kind))
 
 
-def section_mesh(polygon, depth, body_panel_size, far_panel_size, truncation, growth=1.1):
+def section_mesh(polygon, depth, body_panel_size, far_panel_size, truncation, growth=1.1, x_limits=None):
     """Panel mesh of the fluid domain around a section: body wetted surface at ``body_panel_size`` (m),
     free surface graded from the body size up to ``far_panel_size`` (m), truncation walls ``truncation``
-    (m) beyond the waterline points, bottom at y = -``depth`` (m). Raises ValueError on bad geometry."""
+    (m) beyond the waterline points, or at ``x_limits`` = (x_left, x_right) (m) when given, bottom at
+    y = -``depth`` (m). The two walls carry mirror-image panels (same heights), so that they can be
+    paired for periodic conditions. Raises ValueError on bad geometry."""
     path = _wetted_path(polygon)
     if np.min(path[:, 1]) <= -depth:
         raise ValueError(f"the section's draft ({-np.min(path[:, 1]):.4g} m) reaches the bottom (depth {depth} m)")
     body_nodes = _resample_polyline(path, body_panel_size)[::-1]  # right waterline → left waterline
     x_a, x_b = path[0, 0], path[-1, 0]
-    x_left, x_right = x_a - truncation, x_b + truncation
+    if x_limits is None:
+        x_left, x_right = x_a - truncation, x_b + truncation
+    else:
+        x_left, x_right = float(x_limits[0]), float(x_limits[1])
+        if not (x_left < x_a and x_b < x_right):
+            raise ValueError(f"the tank [{x_left:.4g}, {x_right:.4g}] m does not contain the section's waterline "
+                             f"[{x_a:.4g}, {x_b:.4g}] m")
     gap = depth + np.min(path[:, 1])
     bottom_max = min(far_panel_size * 2.0, max(0.5 * gap, body_panel_size), 0.25 * depth)
     wall_max = min(far_panel_size, 0.25 * depth)
@@ -236,7 +245,7 @@ def section_mesh(polygon, depth, body_panel_size, far_panel_size, truncation, gr
     body = body_nodes
     fs_left = np.vstack([body_nodes[-1], _graded_nodes(body_nodes[-1], p3, body_panel_size, corner,
                                                        far_panel_size, growth)])
-    left = np.vstack([p3, _graded_nodes(p3, p0, corner, bottom_corner, wall_max, growth)])
+    left = np.column_stack([np.full(len(right), x_left), right[::-1, 1]])
     for nodes, kind in ((bottom, PanelMesh.BOTTOM), (right, PanelMesh.RIGHT), (fs_right, PanelMesh.FREE_SURFACE),
                         (body, PanelMesh.BODY), (fs_left, PanelMesh.FREE_SURFACE), (left, PanelMesh.LEFT)):
         loops.append((nodes[:-1], nodes[1:], np.full(len(nodes) - 1, kind)))
@@ -366,7 +375,7 @@ def _check_positive(name, value):
 
 def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
                 panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5, dofs=MODES,
-                springs=None, incident="airy") -> SectionRAO:
+                springs=None, incident="airy", tank_length=None) -> SectionRAO:
     """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.
 
     ``polygon`` (m, (n, 2), closed, tank axes, still water y = 0), ``omega`` (rad/s, scalar or array),
@@ -382,13 +391,20 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
     stiffness. ``incident``: "airy" (the finite-depth wave over a rigid bottom) or "deep" (the pedal
     wavemaker design: the deep-water wave φ_I ∝ e^{ky}, k = ω²/g, sustained by the prescribed bottom
     motion, while the body's radiated and scattered waves see a rigid bottom at ``depth``; the Haskind
-    variants are then NaN and |R|²+|T|² need not be 1). Returns :class:`SectionRAO`
+    variants are then NaN and |R|²+|T|² need not be 1). ``tank_length`` (m): instead of radiation
+    boundaries, a periodic tank of this length centred on x_G (a pedal tank); it must hold a whole
+    number of incident wavelengths. No energy leaves a periodic tank, so the radiation damping vanishes
+    and the motions resonate at the tank's sloshing frequencies (far-field fields are NaN). Returns
+    :class:`SectionRAO`
     (see the module docstring for conventions). Raises ValueError naming a bad argument.
     """
     scalar = np.ndim(omega) == 0
     if incident not in ("airy", "deep"):
         raise ValueError(f"incident must be 'airy' or 'deep', got {incident!r}")
     deep_incident = incident == "deep"
+    periodic = tank_length is not None
+    if periodic:
+        _check_positive("tank_length", tank_length)
     omegas = np.atleast_1d(np.asarray(omega, dtype=float))
     if omegas.ndim != 1 or not np.all(np.isfinite(omegas)) or np.any(omegas <= 0):
         raise ValueError(f"omega must be positive finite angular frequencies (rad/s), got {omega}")
@@ -411,6 +427,12 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
                       stacklevel=2)
 
     ks = _wavenumber(omegas, depth, g)
+    if periodic:
+        n_waves = (omegas ** 2 / g if deep_incident else ks) * tank_length / (2 * np.pi)
+        off = np.abs(n_waves - np.round(n_waves))
+        if np.any(off > 1e-4 * np.maximum(n_waves, 1.0)) or np.any(np.round(n_waves) < 1):
+            raise ValueError(f"tank_length {tank_length:.6g} m must hold a whole number of incident wavelengths; "
+                             f"it holds {np.round(n_waves, 4).tolist()}")
     path = _wetted_path(polygon)
     wetted_length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
     if panel_size is not None:
@@ -454,8 +476,9 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
                      else float(panel_size))
         far_size = max(lam_min / panels_per_wavelength, body_size)
         trunc = max(4.0 * depth, lam_min) if truncation is None else float(truncation)
-        mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth)
-        solved = _solve_band(mesh, omegas[band], ks[band], depth, cog, rho, g, deep_incident)
+        x_limits = (cog[0] - 0.5 * tank_length, cog[0] + 0.5 * tank_length) if periodic else None
+        mesh = section_mesh(polygon, depth, body_size, far_size, trunc, growth, x_limits=x_limits)
+        solved = _solve_band(mesh, omegas[band], ks[band], depth, cog, rho, g, deep_incident, periodic)
         for j, iw in enumerate(band):
             meshes[iw] = mesh
             for name, value in solved.items():
@@ -487,10 +510,46 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         meshes=meshes[0] if scalar else tuple(meshes))
 
 
-def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False):
+def solve_boundary_problem(mesh, single, double, robin, flux, periodic=False):
+    """Potential φ (N, m) on the panels of ``mesh`` of a harmonic function with ∂φ/∂n = robin·φ + flux
+    on every panel: ``robin`` (N,) (1/m; K on the free surface, ik on radiation walls, 0 elsewhere),
+    ``flux`` (N, m) (prescribed normal velocities, m columns of right-hand sides); ``single``/``double``
+    from :func:`influence_matrices` at the panel midpoints. With ``periodic`` the left and right wall
+    panels at equal heights are paired instead (equal φ, opposite ∂φ/∂n, i.e. continuous ∂φ/∂x) and
+    ``robin``/``flux`` on the walls are ignored."""
+    n = len(mesh.length)
+    robin = np.asarray(robin, dtype=complex)
+    flux = np.asarray(flux, dtype=complex)
+    if not periodic:
+        return np.linalg.solve(0.5 * np.eye(n) - double + single * robin[None, :], -single @ flux)
+    left_idx = np.nonzero(mesh.kind == PanelMesh.LEFT)[0]
+    right_idx = np.nonzero(mesh.kind == PanelMesh.RIGHT)[0]
+    if left_idx.size != right_idx.size or not np.allclose(mesh.mid[left_idx, 1], mesh.mid[right_idx[::-1], 1]):
+        raise ValueError("periodic conditions need mirror-image wall panels (build the mesh with section_mesh)")
+    walls = np.concatenate([left_idx, right_idx])
+    robin = robin.copy()
+    flux = flux.copy()
+    robin[walls] = 0.0
+    flux[walls] = 0.0
+    # unknowns: φ on every panel except the left wall's (a left panel copies its right partner), then
+    # ∂φ/∂n on the right wall (the left partner takes the opposite value)
+    kept = np.setdiff1d(np.arange(n), left_idx)
+    column = np.full(n, -1)
+    column[kept] = np.arange(kept.size)
+    column[left_idx] = column[right_idx[::-1]]
+    copy = np.zeros((n, kept.size))
+    copy[np.arange(n), column] = 1.0
+    wall_flux = np.zeros((n, right_idx.size))
+    wall_flux[right_idx, np.arange(right_idx.size)] = 1.0
+    wall_flux[left_idx, np.arange(right_idx.size)[::-1]] = -1.0
+    matrix = np.hstack([(0.5 * np.eye(n) - double + single * robin[None, :]) @ copy, single @ wall_flux])
+    solution = np.linalg.solve(matrix, -single @ flux)
+    return copy @ solution[:kept.size]
+
+
+def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False, periodic=False):
     """Radiation (3 modes) and diffraction on one mesh for several frequencies (rad/s) and wavenumbers."""
     single, double = influence_matrices(mesh.mid, mesh)
-    base = 0.5 * np.eye(len(mesh.length)) - double
     body = mesh.kind == PanelMesh.BODY
     fs = mesh.kind == PanelMesh.FREE_SURFACE
     walls = (mesh.kind == PanelMesh.LEFT) | (mesh.kind == PanelMesh.RIGHT)
@@ -515,7 +574,6 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False):
         beta = np.zeros(len(mesh.length), dtype=complex)
         beta[fs] = big_k
         beta[walls] = 1j * k
-        matrix = base + single * beta[None, :]
         # incident wave of unit amplitude, crest at x_G at t = 0
         amp_phi = -1j * g / w
         cosh_kh = np.cosh(k * depth)
@@ -533,7 +591,7 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False):
         rhs_flux = np.zeros((len(mesh.length), 4), dtype=complex)
         rhs_flux[body, :3] = gen_normal
         rhs_flux[body, 3] = -dn_inc
-        phi = np.linalg.solve(matrix, -single @ rhs_flux)  # (N, 4)
+        phi = solve_boundary_problem(mesh, single, double, beta, rhs_flux, periodic)  # (N, 4)
         phi_rad = phi[body, :3]
         phi_sca = phi[body, 3]
 
@@ -575,6 +633,10 @@ def _solve_band(mesh, omegas, ks, depth, cog, rho, g, deep_incident=False):
         sca_right = 1j * w / g * a_right[3] * np.exp(1j * k * (cog[0] - mesh.x_right))
         out["reflection"][iw] = sca_left
         out["transmission"][iw] = 1.0 + sca_right
+        if periodic:  # no far field in a closed periodic tank
+            for name in ("damping_farfield", "exciting_force_farfield", "radiated_left", "radiated_right",
+                         "reflection", "transmission"):
+                out[name][iw] = np.nan
 
     return out
 
