@@ -169,3 +169,32 @@ def test_inviscid_free_wave_design_is_a_config_error():
 
     with pytest.raises(ConfigError, match="wave.mode"):
         _scene("sph.alpha=0", "wave.mode='free-wave'", "wave.omega_bar=0")
+
+
+@pytest.mark.slow
+def test_interrupted_run_restarts_to_the_uninterrupted_result(tmp_path):
+    """SIGINT → final checkpoint → restart from it gives the same surface history as one uninterrupted run."""
+    import os
+    import signal
+
+    from fsiwave.simulation import Simulation
+
+    base = ["tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005", "sph.dx=0.025",
+            "wave.ramp_periods=1", "run.periods=2.5", "output.fit_periods=1", "output.probes_x=[0.3, 0.8]"]
+    whole = Simulation(build_scene(load_config(overrides=base)), write=False, progress=False).run()
+
+    def interrupt(sim, t):
+        if t >= 1.2 * sim.period and not getattr(sim, "sent", False):
+            sim.sent = True
+            os.kill(os.getpid(), signal.SIGINT)
+
+    first = load_config(overrides=base + [f"output.file='{tmp_path / 'a.h5'}'"])
+    with pytest.raises(KeyboardInterrupt):
+        Simulation(build_scene(first), progress=False, callbacks=[interrupt]).run()
+    checkpoint = tmp_path / "a.checkpoint.h5"
+    assert checkpoint.is_file()
+    second = load_config(overrides=base + [f"output.file='{tmp_path / 'b.h5'}'", f"run.restart='{checkpoint}'"])
+    resumed = Simulation(build_scene(second), progress=False).run()
+    np.testing.assert_allclose(resumed.time, whole.time, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(resumed.eta, whole.eta, rtol=0, atol=1e-9)
+    assert resumed.steps == whole.steps
