@@ -13,6 +13,9 @@ groups can rely on):
    momentum: a(t + dt); fluid force on MOVING/BODY particles F(t + dt).
 7. ``group.receive_forces(t + dt, F)`` (the pairwise force sum on the group's particles).
 8. Fluid half kick v += dt/2 a(t + dt); t += dt.
+9. ``group.fluid_hook(t + dt, dt, x, v, kind)`` for every driven group that has one: it may change the
+   fluid velocities in place (e.g. a damping zone, :mod:`fsiwave.sph.damping`); the arrays are the
+   solver's internal (N, 3) ones, in its private order.
 
 At construction (and after a restart) steps 4, 6 and 7 are run at the initial time, so that a
 group always holds the force at the current time when ``step_hook`` is called.
@@ -275,6 +278,10 @@ class Solver:
         self.n_steps += 1
         if bad >= 0:
             self._fail(f"non-finite acceleration or velocity (NaN) of fluid particle {int(self.pub[bad])}")
+        for grp in self.driven:
+            relax = getattr(grp, "fluid_hook", None)
+            if relax is not None:
+                relax(self.t, dt, self.x, self.v, self.kind)
         self._vmax2, self._amax2 = vmax2, amax2
         return dt
 
