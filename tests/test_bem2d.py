@@ -11,6 +11,7 @@ import pytest
 from scipy import special
 
 from fsiwave.theory import bem2d
+from fsiwave.theory.dispersion import dispersion_k
 
 RHO, G = 1000.0, 9.81
 
@@ -317,3 +318,7 @@ def test_periodic_tank_has_no_radiation_damping_and_long_wave_limit():
     np.testing.assert_allclose(tank.rao[1:], open_water.rao[1:], rtol=0.01)
     with pytest.raises(ValueError, match="whole number"):
         bem2d.section_rao(poly, omega, 0.5, tank_length=1.5 * wavelength, **kw)
+    with pytest.warns(UserWarning, match="resonan"):
+        airy = dict(kw, incident="airy")
+        k = dispersion_k(omega, 0.5, g=G)
+        bem2d.section_rao(poly, omega, 0.5, tank_length=2 * 2 * np.pi / k, **airy)

@@ -433,6 +433,11 @@ def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9
         if np.any(off > 1e-4 * np.maximum(n_waves, 1.0)) or np.any(np.round(n_waves) < 1):
             raise ValueError(f"tank_length {tank_length:.6g} m must hold a whole number of incident wavelengths; "
                              f"it holds {np.round(n_waves, 4).tolist()}")
+        n_free = ks * tank_length / (2 * np.pi)
+        if np.any(np.abs(n_free - np.round(n_free)) < 0.01):
+            warnings.warn("the body's own waves fit the periodic tank within 1 % of a whole number of wavelengths "
+                          "(a sloshing resonance of the empty tank): the lossless response is near-resonant and "
+                          "very sensitive", stacklevel=2)
     path = _wetted_path(polygon)
     wetted_length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
     if panel_size is not None:
