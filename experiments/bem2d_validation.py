@@ -40,7 +40,8 @@ def semicircle_table(krs, depths):
     ursell = _ursell()
     mass = RHO * np.pi / 2
     print("\n1. heaving semicircle (a = 1 m) vs Ursell multipoles (deep water)")
-    print(f"{'Ka':>5} {'A_ref':>8} {'B_ref':>8} | " + " | ".join(f"h/a={d:<4g} dA%     dB%   panels  s" for d in depths))
+    columns = " | ".join(f"h/a={d:<4g} dA%     dB%   panels  s" for d in depths)
+    print(f"{'Ka':>5} {'A_ref':>8} {'B_ref':>8} | {columns}")
     for kr in krs:
         ref = ursell(kr)
         cells = []

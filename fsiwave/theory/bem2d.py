@@ -294,7 +294,8 @@ class SectionRAO:
     """Frequency-domain results per unit length of a 2D section (modes surge, heave, pitch about G).
 
     Shapes: (3, 3) / (3,) for a scalar ``omega``, with a leading frequency axis for an array.
-    ``added_mass`` (kg/m, kg, kg·m per unit length by block), ``damping`` (same units /s) from the
+    ``added_mass`` per metre of length (kg/m between translations, kg between a translation and pitch,
+    kg·m between pitch and pitch), ``damping`` (the same units per second) from the
     pressure integral; ``damping_farfield`` from the energy flux of the radiated waves;
     ``exciting_force`` (N/m per m of wave amplitude; moment N·m/m per m) by direct diffraction;
     ``exciting_force_haskind`` from the Haskind relation on the body; ``exciting_force_farfield`` from the
@@ -302,7 +303,8 @@ class SectionRAO:
     relative to the incident crest at x_G; ``pitch_per_ka`` = rao[2]/k (-); ``reflection``, ``transmission``
     complex far-field coefficients of the fixed section; ``radiated_left``/``radiated_right`` complex
     far-field wave amplitudes (m per m/s of body velocity, referred to x_G); ``k`` (rad/m) and
-    ``wavelength`` (m) of the incident wave; ``k_radiated`` (rad/m) of the body's own waves (finite depth); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``meshes`` (the panel mesh used, one per
+    ``wavelength`` (m) of the incident wave; ``k_radiated`` (rad/m) of the body's own waves (finite
+    depth); ``stiffness`` (3, 3) and ``mass_matrix`` (3, 3); ``meshes`` (the panel mesh used, one per
     frequency for an array ``omega``).
     """
 
