@@ -125,3 +125,26 @@ def test_given_wavenumber_overrides_dispersion():
     assert res.k == k_deep and res.pitch == pytest.approx(k / k_deep, rel=1e-9)
     with pytest.raises(ValueError, match="k must"):
         motion_rao(t, heave, pitch, OMEGA, inc, DEPTH, k=-1.0)
+
+
+def test_time_domain_pipeline_reproduces_reference_phases():
+    # motions synthesised from a frequency-domain reference (crest at x_G = X_BODY at t = 0 there)
+    # and analysed like SPH records give back the reference's CSV row
+    beam, draft = 0.4, 0.1
+    mass = 1000.0 * beam * draft
+    k = 2 * np.pi / 1.2
+    omega = np.sqrt(9.81 * k * np.tanh(k * DEPTH))
+    poly = bem2d.rectangle(beam, draft, center_x=X_BODY)
+    ref = bem2d.section_rao(poly, np.array([omega]), DEPTH, mass, (X_BODY, -0.02), mass * 0.003,
+                            panels_per_wavelength=30)
+    (expected,) = points_from_section(ref)
+    t = np.arange(900) * (2 * np.pi / omega) / 60
+    inc = A_WAVE * np.exp(1j * ref.k[0] * X_BODY)  # Re(a e^{i(kx - ωt)}) at x = X_BODY
+
+    def record(c):
+        return np.real(c * inc * np.exp(-1j * omega * t))
+
+    res = motion_rao(t, record(ref.rao[0, 1]), record(ref.rao[0, 2]), omega, inc, DEPTH)
+    got = res.to_point("bem2d")
+    for name in ("heave_amplitude", "heave_phase", "pitch_amplitude", "pitch_phase", "wavelength"):
+        assert getattr(got, name) == pytest.approx(getattr(expected, name), rel=1e-6, abs=1e-6)
