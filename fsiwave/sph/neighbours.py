@@ -182,11 +182,12 @@ def prefix_sum(counts, nb_start):
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
 def max_displacement2(x, x_build, lo, length, check, dim):
-    """Largest squared displacement (m^2) since the last list build, and the index of a particle outside
-    the domain on a non-periodic axis (-1 if none)."""
+    """Largest squared displacement (m^2) since the last list build, the index of a particle outside
+    the domain on a non-periodic axis (-1 if none) and the index of a non-finite position (-1 if none)."""
     n = x.shape[0]
     dmax = 0.0
     bad = -1
+    nan = -1
     for i in numba.prange(n):
         d = 0.0
         for a in range(dim):
@@ -195,8 +196,11 @@ def max_displacement2(x, x_build, lo, length, check, dim):
             if check[a] == 1:
                 if not (x[i, a] >= lo[a] and x[i, a] <= lo[a] + length[a]):
                     bad = max(bad, i)
-        dmax = max(dmax, d)
-    return dmax, bad
+        if math.isfinite(d):
+            dmax = max(dmax, d)
+        else:
+            nan = max(nan, i)
+    return dmax, bad, nan
 
 
 class NeighbourLists:

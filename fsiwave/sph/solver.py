@@ -193,7 +193,8 @@ class Solver:
         return KIND_NAMES.get(int(self.kind[i]), "?")
 
     def _fail(self, what):
-        raise SimulationError(f"{what} at step {self.n_steps}, t = {self.t:.6g} s")
+        """Raise SimulationError for the step in progress (number n_steps + 1, starting at time t)."""
+        raise SimulationError(f"{what} during step {self.n_steps + 1} (t = {self.t:.6g} s)")
 
     def _rates(self):
         prm = self.params
@@ -257,7 +258,9 @@ class Solver:
                 hook(self.t, dt)
         self._apply_kinematics(t_new)
         g = self.grid
-        d2, bad = max_displacement2(self.x, self.x_build, g.lo, g.length, g.check, dim)
+        d2, bad, nan = max_displacement2(self.x, self.x_build, g.lo, g.length, g.check, dim)
+        if nan >= 0:
+            self._fail(f"non-finite position (NaN) of {self._kind_name(nan)} particle {int(self.pub[nan])}")
         if bad >= 0:
             self._fail(f"particle {int(self.pub[bad])} ({self._kind_name(bad)}) left the domain at "
                        f"{self.x[bad, :dim].tolist()}")
@@ -274,14 +277,14 @@ class Solver:
         self._power = power
         self._deliver_forces(t_new)
         vmax2, amax2, bad = kick(self.v, self.a, self.kind, dt, dim)
-        self.t = t_new
-        self.n_steps += 1
         if bad >= 0:
             self._fail(f"non-finite acceleration or velocity (NaN) of fluid particle {int(self.pub[bad])}")
         for grp in self.driven:
             relax = getattr(grp, "fluid_hook", None)
             if relax is not None:
-                relax(self.t, dt, self.x, self.v, self.kind)
+                relax(t_new, dt, self.x, self.v, self.kind)
+        self.t = t_new
+        self.n_steps += 1
         self._vmax2, self._amax2 = vmax2, amax2
         return dt
 
