@@ -3,7 +3,7 @@
 import numpy as np
 
 from fsiwave.sph import FLUID, Solver
-from sph_helpers import channel
+from test_sph_helpers import channel
 
 DX, H, L, C0 = 0.02, 0.2, 0.4, 15.0
 

@@ -3,7 +3,7 @@
 import numpy as np
 
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, Solver, SPHParams, fluid_block, wall_block
-from sph_helpers import Piston, channel
+from test_sph_helpers import Piston, channel
 
 
 def test_impulsive_piston_gives_acoustic_pressure_and_momentum_balance():
