@@ -142,4 +142,4 @@ def build(config: Config) -> Scene:
                  theory_amplitude=theory_amplitude, theory=design,
                  probe_z=0.5 * tank.width if dim == 3 else None, still_level=0.0,
                  level_x=(np.arange(n_level) + 0.5) * L / n_level,
-                 bottom_y=-h - layers * dx - orbit, info=info)
+                 bottom_y=-h - orbit - 0.5 * dx, info=info)  # below the lowest bed position: through the wall
