@@ -25,12 +25,14 @@ def box_polygon(breadth: float, height: float) -> np.ndarray:
 
 
 def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | None = None, alpha: float = 0.02,
-               delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None, **body_kwargs):
+               delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None,
+               heave_offset: float = 0.0, **body_kwargs):
     """Particles, solver parameters and the body of a periodic still-water tank (SI units).
 
     ``mesh`` and ``body_kwargs`` go to ``body_from_config`` (dim = 2); the body is placed at
     ``x_body`` (default mid-tank) at its equilibrium; fluid particles inside the hull (clearance
-    dx/4 from its surface) are removed.  Returns (particles, params, body).
+    dx/4 from its surface) are removed.  ``heave_offset`` (m) releases the body that far above
+    (negative: below) its equilibrium.  Returns (particles, params, body).
     """
     x_body = length / 2 if x_body is None else x_body
     c0 = sound_speed(depth, 0.0, G)
@@ -39,6 +41,7 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     layers = params_probe.wall_layers
     body = body_from_config(mesh, x=x_body, dofs=dofs, dim=2, dx=dx, rho0=RHO0, g=G, n_layers=layers,
                             tank=((0.0, -depth + dx), (length, headroom)), **body_kwargs)
+    body.x = body.x + np.array([0.0, heave_offset, 0.0])
     fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
     keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
     fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
@@ -51,6 +54,33 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
                        domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
                        periodic=(True, False), threads=threads)
+    return particles, params, body
+
+
+def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alpha: float = 0.02,
+                   delta: float = 0.1, headroom: float = 0.3, threads=None):
+    """A periodic still-water tank with a fixed (all DOFs held) body whose polygon centroid-frame
+    origin is put at ``centre`` (x, y) (m). Returns (particles, params, body)."""
+    from fsiwave.bodies import RigidBody, sample_polygon
+
+    c0 = sound_speed(depth, 0.0, G)
+    params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
+                       domain_min=(0.0, -depth - 4 * dx), domain_max=(length, headroom), periodic=(True, False),
+                       threads=threads)
+    layers = params.wall_layers
+    poly = np.asarray(polygon, dtype=float)
+    layout = sample_polygon(poly, dx, layers)
+    body = RigidBody(layout, cog=np.zeros(2), mass=1.0, inertia=np.eye(3), position=centre, dim=2, dofs=(),
+                     gravity=G, rho0=RHO0, name="fixed")
+    body.outline = poly
+    fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
+    keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
+    fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
+                      mass=fluid.mass[keep], kind=fluid.kind[keep])
+    bottom = wall_block((0.0, -depth - layers * dx), (length, -depth), dx, RHO0, kind=WALL)
+    bottom.normal[:, 1] = 1.0
+    particles = Particles.concatenate([fluid, bottom, body.particles()])
+    body.place_indices(fluid.n + bottom.n)
     return particles, params, body
 
 

@@ -118,7 +118,7 @@ def test_torque_free_rotation_conserves_energy_and_angular_momentum():
     _run(body, 4e-3, 2500, watch)
     energies = np.array(energies)
     momenta = np.array(momenta)
-    assert np.max(np.abs(energies - e0)) < 2e-4 * e0
+    assert np.max(np.abs(energies - e0)) < 2e-5 * e0  # measured 2.1e-6
     assert np.max(np.abs(momenta - l0)) < 1e-9 * np.linalg.norm(l0)
     # the body really tumbled (the attitude changed by more than a right angle)
     assert np.max(np.abs(body.rotation - np.eye(3))) > 0.5

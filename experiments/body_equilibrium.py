@@ -1,0 +1,50 @@
+"""Full check: a 2D box released at its equilibrium in still water stays there.
+
+Box 0.32 m x 0.2 m (x, y), draft 0.1 m, G at mid-height, heave and pitch free, in a periodic
+tank 2.0 m long and 0.4 m deep, dx = 0.02 m, for 3 s.  Targets: heave drift below 1 % of the
+draft, pitch below 0.2 degrees.  Run with two artificial viscosities (alpha = 0.02 and 0.1);
+writes experiments/results/body_equilibrium.json.  Usage: python experiments/body_equilibrium.py [t_end]
+"""
+
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from body_tank import box_polygon, run, still_tank  # noqa: E402
+
+OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_equilibrium.json"
+
+
+def case(alpha, t_end, draft=0.1):
+    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=0.02, length=2.0, depth=0.4, draft=draft,
+                                         cog=(0.0, 0.1), alpha=alpha)
+    start = time.time()
+    t, motion, force, solver = run(particles, params, body, t_end, every=20)
+    wall = time.time() - start
+    y0 = body.hydrostatics.cog_position[1]
+    heave = motion[:, 1] - y0
+    pitch = np.degrees(motion[:, 4])
+    energy = solver.energy()
+    return {"alpha": alpha, "t_end": t_end, "particles": int(particles.n), "steps": int(solver.n_steps),
+            "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave)) / draft),
+            "max_abs_pitch_deg": float(np.max(np.abs(pitch))),
+            "mean_Fy_over_weight": float(np.mean(force[t > 0.2, 1]) / (body.mass * 9.81)),
+            "fluid_kinetic_energy_end": float(energy["kinetic"]),
+            "heave_series": [[float(a), float(b)] for a, b in zip(t[::5], heave[::5])],
+            "pitch_series_deg": [[float(a), float(b)] for a, b in zip(t[::5], pitch[::5])]}
+
+
+if __name__ == "__main__":
+    t_end = float(sys.argv[1]) if len(sys.argv) > 1 else 3.0
+    results = [case(alpha, t_end) for alpha in (0.02, 0.1)]
+    OUT.parent.mkdir(exist_ok=True)
+    OUT.write_text(json.dumps(results, indent=1))
+    for r in results:
+        print(f"alpha={r['alpha']}: max|heave|/draft = {r['max_abs_heave_over_draft']:.4f} (target < 0.01), "
+              f"max|pitch| = {r['max_abs_pitch_deg']:.3f} deg (target < 0.2), mean Fy/mg = "
+              f"{r['mean_Fy_over_weight']:.4f}, fluid KE at end {r['fluid_kinetic_energy_end']:.4f} J/m, "
+              f"{r['particles']} particles, {r['steps']} steps, {r['wall_seconds']:.0f} s")

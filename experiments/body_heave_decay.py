@@ -1,0 +1,102 @@
+"""Full check: heave free decay of a 2D box released 20 % too deep, against linear theory.
+
+Box 0.32 m x 0.2 m, draft 0.1 m, G at mid-height, heave free (pitch held), periodic tank 3.0 m
+long (radiated waves return after about 3 s) and 0.4 m deep, dx = 0.02 m.  Linear estimate: the
+natural frequency of ω² (m + A33(ω)) = C33 with the added mass A33 and damping B33 of the same
+section in the same depth from the 2D Rankine-panel solver fsiwave.theory.bem2d (checked there
+against published rectangle data), and the damped free-decay period from the complex root of
+-ω²(m + A33) - iωB33 + C33 = 0.  Target: SPH period within 5 % of the linear estimate, amplitude
+decaying.  Writes experiments/results/body_heave_decay.json.  Usage: python experiments/body_heave_decay.py [t_end]
+"""
+
+import json
+import math
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from body_tank import G, RHO0, box_polygon, run, still_tank  # noqa: E402
+
+OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_heave_decay.json"
+BEAM, HEIGHT, DRAFT, DEPTH = 0.32, 0.2, 0.1, 0.4
+
+
+def linear_estimate():
+    """Undamped natural period, damped decay period and damping ratio from bem2d added mass and damping."""
+    from fsiwave.theory.bem2d import rectangle, section_rao
+
+    poly = rectangle(BEAM, DRAFT)
+    mass = RHO0 * BEAM * DRAFT
+    stiffness = RHO0 * G * BEAM
+    inertia = mass * (BEAM ** 2 + HEIGHT ** 2) / 12
+
+    def coefficients(omega):
+        r = section_rao(poly, omega, DEPTH, mass, (0.0, 0.0), inertia)
+        return float(r.added_mass[1, 1]), float(r.damping[1, 1])
+
+    omega = math.sqrt(stiffness / (2 * mass))
+    for _ in range(30):
+        a33, b33 = coefficients(omega)
+        new = math.sqrt(stiffness / (mass + a33))
+        if abs(new - omega) < 1e-10 * omega:
+            break
+        omega = new
+    omega_n, a_n, b_n = omega, a33, b33
+    # damped root: s = -ζω_n ± iω_d of (m + A) s² + B s + C = 0, coefficients at ω_d
+    omega_d = omega_n
+    for _ in range(30):
+        a33, b33 = coefficients(omega_d)
+        total = mass + a33
+        zeta = b33 / (2 * math.sqrt(stiffness * total))
+        new = math.sqrt(stiffness / total) * math.sqrt(1 - zeta ** 2)
+        if abs(new - omega_d) < 1e-10 * omega_d:
+            break
+        omega_d = new
+    return {"omega_n": omega_n, "period_n": 2 * math.pi / omega_n, "added_mass_ratio_n": a_n / mass,
+            "damping_n": b_n, "omega_d": omega_d, "period_d": 2 * math.pi / omega_d, "zeta": zeta,
+            "added_mass_ratio_d": a33 / mass}
+
+
+def measured_period(t, y):
+    """Mean period (s) from successive zero crossings (both directions) of y(t), and the crossing times."""
+    s = np.sign(y)
+    idx = np.flatnonzero(s[:-1] * s[1:] < 0)
+    times = t[idx] - y[idx] * (t[idx + 1] - t[idx]) / (y[idx + 1] - y[idx])
+    return 2.0 * np.mean(np.diff(times)), times
+
+
+def main(t_end=2.5, dx=0.02, length=3.0):
+    ref = linear_estimate()
+    offset = -0.2 * DRAFT
+    particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=dx, length=length, depth=DEPTH, draft=DRAFT,
+                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=offset)
+    start = time.time()
+    t, motion, force, solver = run(particles, params, body, t_end, every=5)
+    wall = time.time() - start
+    y = motion[:, 1] - body.hydrostatics.cog_position[1]
+    period, crossings = measured_period(t, y)
+    first_periods = crossings[:5]
+    period_early = 2.0 * np.mean(np.diff(first_periods)) if len(first_periods) >= 3 else float("nan")
+    peaks = [float(np.max(np.abs(y[(t >= a) & (t < b)]))) for a, b in zip(crossings[:-1], crossings[1:])]
+    result = {"reference": ref, "t_end": t_end, "dx": dx, "tank_length": length, "particles": int(particles.n),
+              "steps": int(solver.n_steps), "wall_seconds": wall, "initial_offset": offset,
+              "period_sph_all_crossings": float(period), "period_sph_first_two": float(period_early),
+              "crossings": crossings.tolist(), "half_cycle_peaks": peaks,
+              "error_vs_damped": float(period_early / ref["period_d"] - 1),
+              "error_vs_undamped": float(period_early / ref["period_n"] - 1),
+              "heave_series": [[float(a), float(b)] for a, b in zip(t[::4], y[::4])]}
+    OUT.parent.mkdir(exist_ok=True)
+    OUT.write_text(json.dumps(result, indent=1))
+    print(f"linear: T_n = {ref['period_n']:.4f} s (A33/m = {ref['added_mass_ratio_n']:.3f}), damped T_d = "
+          f"{ref['period_d']:.4f} s (zeta = {ref['zeta']:.3f})")
+    print(f"SPH: period (first two cycles) {period_early:.4f} s -> {100 * result['error_vs_damped']:+.2f} % vs T_d, "
+          f"{100 * result['error_vs_undamped']:+.2f} % vs T_n; half-cycle peaks {np.round(peaks, 5).tolist()}")
+    print(f"{particles.n} particles, {solver.n_steps} steps, {wall:.0f} s")
+    return result
+
+
+if __name__ == "__main__":
+    main(*(float(a) for a in sys.argv[1:2]))
