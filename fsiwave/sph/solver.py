@@ -57,8 +57,8 @@ class Solver:
             raise ValueError(f"particles: dimension {particles.dim} differs from params.dim={params.dim}")
         self.params = params
         self.driven = list(driven)
-        if params.threads is not None:
-            numba.set_num_threads(int(params.threads))
+        self.threads = self._thread_count(params.threads, particles.n)
+        numba.set_num_threads(self.threads)
         self._template = particles
         dim = params.dim
         n = particles.n
@@ -86,6 +86,16 @@ class Solver:
             self._init_restart(_restart)
 
     # ------------------------------------------------------------------ setup
+    SMALL_N = 3000
+    """Below this many particles a step runs on one thread: the fork/join cost of a parallel loop then
+    exceeds its gain, badly so on a machine shared with other jobs."""
+
+    @classmethod
+    def _thread_count(cls, requested, n):
+        if requested is not None:
+            return int(requested)
+        return 1 if n < cls.SMALL_N else numba.config.NUMBA_NUM_THREADS
+
     def _alloc(self):
         n = self.n
         for name in ("x", "v", "a", "acc_w", "v_visc", "force", "x_build"):
@@ -242,6 +252,8 @@ class Solver:
     def step(self, dt: float | None = None) -> float:
         """Advance one time step (s); ``dt`` defaults to :meth:`stable_dt` and may only be smaller. Returns dt."""
         prm = self.params
+        if numba.get_num_threads() != self.threads:
+            numba.set_num_threads(self.threads)
         dt_max = self.stable_dt()
         if dt is None:
             dt = dt_max
