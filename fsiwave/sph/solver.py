@@ -24,6 +24,7 @@ group always holds the force at the current time when ``step_hook`` is called.
 from __future__ import annotations
 
 import math
+import os
 
 import numba
 import numpy as np
@@ -90,11 +91,23 @@ class Solver:
     """Below this many particles a step runs on one thread: the fork/join cost of a parallel loop then
     exceeds its gain, badly so on a machine shared with other jobs."""
 
+    LOAD_CHECK_STEPS = 256
+    """With ``threads=None`` the thread count is revisited this often (steps) from the machine load."""
+
     @classmethod
-    def _thread_count(cls, requested, n):
+    def _thread_count(cls, requested, n, current=0):
+        """Threads for a step: the request if given; else one for small sets or when other jobs already
+        occupy the cores (1-minute load average minus our own threads of at least half a core): a parallel
+        loop whose threads wait for a descheduled sibling is slower than a serial one."""
         if requested is not None:
             return int(requested)
-        return 1 if n < cls.SMALL_N else numba.config.NUMBA_NUM_THREADS
+        if n < cls.SMALL_N:
+            return 1
+        try:
+            others = os.getloadavg()[0] - current
+        except OSError:
+            others = 0.0
+        return 1 if others >= 0.5 else numba.config.NUMBA_NUM_THREADS
 
     def _alloc(self):
         n = self.n
@@ -252,6 +265,8 @@ class Solver:
     def step(self, dt: float | None = None) -> float:
         """Advance one time step (s); ``dt`` defaults to :meth:`stable_dt` and may only be smaller. Returns dt."""
         prm = self.params
+        if self.params.threads is None and self.n_steps % self.LOAD_CHECK_STEPS == 0:
+            self.threads = self._thread_count(None, self.n, self.threads)
         if numba.get_num_threads() != self.threads:
             numba.set_num_threads(self.threads)
         dt_max = self.stable_dt()
