@@ -57,12 +57,13 @@ def plot_snapshot(run_path, path, index: int = -1) -> Path:
     pos, vel = snap["pos"], snap["vel"]
     speed = np.linalg.norm(vel, axis=1)
     kind = snap.get("kind", np.zeros(pos.shape[0]))
-    fig, ax = plt.subplots(figsize=(10, 3.5))
+    extent = np.ptp(pos[:, :2], axis=0)
+    fig, ax = plt.subplots(figsize=(10, float(np.clip(8 * extent[1] / max(extent[0], 1e-12) + 1.6, 2.4, 8))))
     fluid = kind == 0
     size = max(0.5, min(6.0, 2e4 / max(1, pos.shape[0])))
     sc = ax.scatter(pos[fluid, 0], pos[fluid, 1], c=speed[fluid], s=size, cmap="viridis", lw=0)
     ax.scatter(pos[~fluid, 0], pos[~fluid, 1], c="0.5", s=size, lw=0)
-    fig.colorbar(sc, ax=ax, label="|v| (m/s)")
+    fig.colorbar(sc, ax=ax, label="|v| (m/s)", shrink=0.8, pad=0.01)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
