@@ -37,6 +37,15 @@ def run(a: float, n: int, threads: int | None, t_max: float = 3.0, samples: int 
     return T, Z, s.n_steps, parts.n, time.perf_counter() - t0
 
 
+def best_time_shift(T, Z, ref):
+    """Delay dT of the experiment (gate opening) that best matches Z_sim(T - dT) to the reference, and the
+    largest relative error left; reported for information only, the comparison above uses dT = 0."""
+    shifts = np.linspace(0.0, 0.6, 601)
+    errs = [np.abs(np.interp(ref[:, 0] - d, T, Z) / ref[:, 1] - 1).max() for d in shifts]
+    k = int(np.argmin(errs))
+    return shifts[k], errs[k]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--a", type=float, default=0.1, help="column width a (m); height 2a")
@@ -54,6 +63,11 @@ def main(argv=None):
         err = (Zi - ref[:, 1]) / ref[:, 1]
         print(f"a/dx = {n:3d}: {npart} particles, {steps} steps, {wall:.1f} s; Z at the reference T: "
               f"{np.round(Zi, 3).tolist()} vs {ref[:, 1].tolist()}; relative error {np.round(err, 3).tolist()}")
+        shift, err_shift = best_time_shift(T, Z, ref)
+        slope_sim = (np.interp(ref[-1, 0], T, Z) - np.interp(ref[1, 0], T, Z)) / (ref[-1, 0] - ref[1, 0])
+        slope_ref = (ref[-1, 1] - ref[1, 1]) / (ref[-1, 0] - ref[1, 0])
+        print(f"           front speed dZ/dT over T = {ref[1, 0]}..{ref[-1, 0]}: {slope_sim:.3f} vs {slope_ref:.3f}; "
+              f"with the experiment delayed by dT = {shift:.3f} the largest relative error is {err_shift:.3f}")
         for Tk, Zk in zip(T, Z):
             rows.append(dict(a_over_dx=n, T=f"{Tk:.4f}", Z=f"{Zk:.5f}"))
     with open(os.path.join(args.out, "dam_break.csv"), "w", newline="") as f:

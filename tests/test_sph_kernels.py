@@ -149,7 +149,7 @@ def test_fast_loops_match_naive_twin(dim, kern):
     p = np.zeros(n)
     drho = np.zeros(n)
     eq.continuity_pass(X, V, rho, 1.0 / rho, rho_t, m, kind, nbl.nb_start, nbl.nb_list, grid.period, dt, h, kern, dim,
-                       delta, c0, 0, rho0, c0 * 0 + gamma, rho_new, p, drho)
+                       delta, c0, 0, rho0, gamma, rho_new, p, drho, np.zeros((n, 10)))
     rho_w = rho_new.copy()
     v_visc = np.zeros((n, 3))
     irho = np.zeros(n)
@@ -157,7 +157,7 @@ def test_fast_loops_match_naive_twin(dim, kern):
                  rho0, c0, gamma, v_visc, irho)
     a = np.zeros((n, 3))
     eq.momentum_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g,
-                     alpha, nu, c0, 0, a)
+                     alpha, nu, c0, 0, a, np.zeros((n, 10)))
     force = np.zeros((n, 3))
     eq.boundary_force_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim,
                            alpha, nu, c0, 0, force)

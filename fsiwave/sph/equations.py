@@ -32,16 +32,25 @@ from .state import BODY, FLUID, MOVING
 FREE_SLIP = 1
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
-def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
-                    delta, c0, eos, rho0, gamma, rho_new, p, drho):
-    """Advance fluid densities over dt with the continuity rate at mid-step positions, then apply the EOS.
-
-    Mid-step separations are r_ij - dt/2 v_ij (positions are at the end of the drift, velocities at
-    mid-step); irho = 1/rho. Writes rho_new (kg/m^3), the pressure p (Pa) of fluid particles and the rate drho.
-    Boundary particles keep their density.
-    """
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def _pack_continuity(x, v, irho, rho_t, m, kind, work):
     n = x.shape[0]
+    for j in numba.prange(n):
+        work[j, 0] = x[j, 0]
+        work[j, 1] = x[j, 1]
+        work[j, 2] = x[j, 2]
+        work[j, 3] = v[j, 0]
+        work[j, 4] = v[j, 1]
+        work[j, 5] = v[j, 2]
+        work[j, 6] = m[j] * irho[j]
+        work[j, 7] = rho_t[j]
+        work[j, 8] = 1.0 if kind[j] == FLUID else 0.0
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+def _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, dim, delta, c0, eos, rho0,
+                     gamma, rho_new, p, drho):
+    n = work.shape[0]
     sig = kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
     cdiff = -2.0 * delta * h * c0
@@ -50,31 +59,43 @@ def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, 
         if kind[i] != FLUID:
             rho_new[i] = rho[i]
             continue
-        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-        vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
-        rhoi = rho[i]
-        rti = rho_t[i]
+        xi0, xi1, xi2 = work[i, 0], work[i, 1], work[i, 2]
+        vi0, vi1, vi2 = work[i, 3], work[i, 4], work[i, 5]
+        rti = work[i, 7]
         acc_div = 0.0
         acc_dif = 0.0
         for k in range(nb_start[i], nb_start[i + 1]):
             j = nb_list[k]
-            u0 = vi0 - v[j, 0]
-            u1 = vi1 - v[j, 1]
-            u2 = vi2 - v[j, 2]
-            r0 = min_image(xi0 - x[j, 0], period[0]) - half * u0
-            r1 = xi1 - x[j, 1] - half * u1
-            r2 = min_image(xi2 - x[j, 2], period[2]) - half * u2
+            u0 = vi0 - work[j, 3]
+            u1 = vi1 - work[j, 4]
+            u2 = vi2 - work[j, 5]
+            r0 = min_image(xi0 - work[j, 0], period[0]) - half * u0
+            r1 = xi1 - work[j, 1] - half * u1
+            r2 = min_image(xi2 - work[j, 2], period[2]) - half * u2
             rr = r0 * r0 + r1 * r1 + r2 * r2
-            f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
-            vj = m[j] * irho[j]
-            acc_div += vj * f * (u0 * r0 + u1 * r1 + u2 * r2)
-            if kind[j] == FLUID:
-                acc_dif += (rho_t[j] - rti) * f * vj
-        rate = rhoi * acc_div + cdiff * acc_dif
+            # entries beyond the support (the Verlet skin) give f = 0: no branch needed
+            fv = sig * kernel_f(math.sqrt(rr) * inv_h, kern) * work[j, 6]
+            acc_div += fv * (u0 * r0 + u1 * r1 + u2 * r2)
+            acc_dif += work[j, 8] * (work[j, 7] - rti) * fv
+        rate = rho[i] * acc_div + cdiff * acc_dif
         drho[i] = rate
-        rn = rhoi + dt * rate
+        rn = rho[i] + dt * rate
         rho_new[i] = rn
         p[i] = eos_pressure(rn, eos, rho0, c0, gamma)
+
+
+def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
+                    delta, c0, eos, rho0, gamma, rho_new, p, drho, work):
+    """Advance fluid densities over dt with the continuity rate at mid-step positions, then apply the EOS.
+
+    Mid-step separations are r_ij - dt/2 v_ij (positions are at the end of the drift, velocities at
+    mid-step); irho = 1/rho. Writes rho_new (kg/m^3), the pressure p (Pa) of fluid particles and the rate
+    drho. Boundary particles keep their density. ``work`` is an (N, 10) scratch array: the neighbour data
+    are packed row-wise first, so that one neighbour costs one or two cache lines.
+    """
+    _pack_continuity(x, v, irho, rho_t, m, kind, work)
+    _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, dim, delta, c0, eos, rho0,
+                     gamma, rho_new, p, drho)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
@@ -142,61 +163,83 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
             v_visc[i, 2] = v[i, 2]
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
-def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
-                  alpha, nu, c0, slip, a):
-    """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
-    Morris laminar viscosity and gravity; boundary particles get a = 0 here. irho = 1/rho (m^3/kg);
-    the mean density of the artificial viscosity is taken as 1/rho_bar = (1/rho_i + 1/rho_j)/2."""
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def _pack_momentum(x, v_visc, irho, p, m, kind, slip, work):
     n = x.shape[0]
+    wall_visc = 1.0 if slip != FREE_SLIP else 0.0
+    for j in numba.prange(n):
+        work[j, 0] = x[j, 0]
+        work[j, 1] = x[j, 1]
+        work[j, 2] = x[j, 2]
+        work[j, 3] = v_visc[j, 0]
+        work[j, 4] = v_visc[j, 1]
+        work[j, 5] = v_visc[j, 2]
+        work[j, 6] = p[j]
+        work[j, 7] = irho[j]
+        work[j, 8] = m[j]
+        work[j, 9] = 1.0 if kind[j] == FLUID else wall_visc
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a):
+    n = work.shape[0]
     sig = kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     ahc = alpha * h * c0
     g0, g1, g2 = gravity[0], gravity[1], gravity[2]
-    wall_visc = slip != FREE_SLIP
     for i in numba.prange(n):
         if kind[i] != FLUID:
             a[i, 0] = 0.0
             a[i, 1] = 0.0
             a[i, 2] = 0.0
             continue
-        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-        vi0, vi1, vi2 = v_visc[i, 0], v_visc[i, 1], v_visc[i, 2]
-        iri = irho[i]
-        pi_ = p[i]
+        xi0, xi1, xi2 = work[i, 0], work[i, 1], work[i, 2]
+        vi0, vi1, vi2 = work[i, 3], work[i, 4], work[i, 5]
+        pi_ = work[i, 6]
+        iri = work[i, 7]
         a0 = 0.0
         a1 = 0.0
         a2 = 0.0
         for k in range(nb_start[i], nb_start[i + 1]):
             j = nb_list[k]
-            r0 = min_image(xi0 - x[j, 0], period[0])
-            r1 = xi1 - x[j, 1]
-            r2 = min_image(xi2 - x[j, 2], period[2])
+            r0 = min_image(xi0 - work[j, 0], period[0])
+            r1 = xi1 - work[j, 1]
+            r2 = min_image(xi2 - work[j, 2], period[2])
             rr = r0 * r0 + r1 * r1 + r2 * r2
+            # entries beyond the support (the Verlet skin) give f = 0: no branch needed
             f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
-            irj = irho[j]
-            mj = m[j]
-            coef = -mj * (pi_ + p[j]) * (iri * irj)
-            if kind[j] == FLUID or wall_visc:
-                u0 = vi0 - v_visc[j, 0]
-                u1 = vi1 - v_visc[j, 1]
-                u2 = vi2 - v_visc[j, 2]
-                ur = u0 * r0 + u1 * r1 + u2 * r2
-                # branch-free artificial viscosity: only approaching pairs (ur < 0) contribute
-                inv_d = 1.0 / (rr + eta2)
-                coef += mj * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irj)
-                if nu > 0.0:
-                    lam = mj * nu * (iri + irj) * f * rr * inv_d
-                    a0 += lam * u0
-                    a1 += lam * u1
-                    a2 += lam * u2
+            irj = work[j, 7]
+            mj = work[j, 8]
+            u0 = vi0 - work[j, 3]
+            u1 = vi1 - work[j, 4]
+            u2 = vi2 - work[j, 5]
+            ur = u0 * r0 + u1 * r1 + u2 * r2
+            inv_d = 1.0 / (rr + eta2)
+            mv = mj * work[j, 9]  # zero for free-slip walls: no viscous wall term
+            # pressure, then branch-free artificial viscosity (only approaching pairs, ur < 0, contribute)
+            coef = -mj * (pi_ + work[j, 6]) * (iri * irj) + mv * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irj)
             a0 += coef * f * r0
             a1 += coef * f * r1
             a2 += coef * f * r2
+            if nu > 0.0:
+                lam = mv * nu * (iri + irj) * f * rr * inv_d
+                a0 += lam * u0
+                a1 += lam * u1
+                a2 += lam * u2
         a[i, 0] = a0 + g0
         a[i, 1] = a1 + g1
         a[i, 2] = a2 + g2
+
+
+def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
+                  alpha, nu, c0, slip, a, work):
+    """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
+    Morris laminar viscosity and gravity; boundary particles get a = 0 here. irho = 1/rho (m^3/kg);
+    the mean density of the artificial viscosity is taken as 1/rho_bar = (1/rho_i + 1/rho_j)/2.
+    ``work`` is an (N, 10) scratch array for the packed neighbour data."""
+    _pack_momentum(x, v_visc, irho, p, m, kind, slip, work)
+    _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)

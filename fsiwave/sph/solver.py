@@ -113,6 +113,7 @@ class Solver:
         n = self.n
         for name in ("x", "v", "a", "acc_w", "v_visc", "force", "x_build"):
             setattr(self, name, np.zeros((n, 3)))
+        self.work = np.zeros((n, 10))
         for name in ("rho", "rho_new", "irho", "p", "m", "rho_t", "drho"):
             setattr(self, name, np.zeros(n))
         self.kind = np.zeros(n, dtype=np.int32)
@@ -228,7 +229,7 @@ class Solver:
         eq.wall_pass(self.x, self.v, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
                      kern, self.dim, self._gravity, slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc, self.irho)
         eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
-                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a)
+                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a, self.work)
         if self._group_pub or np.any(self.kind >= MOVING):
             eq.boundary_force_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start,
                                    nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, self.force)
@@ -296,7 +297,7 @@ class Solver:
         nb = self.nbl
         eq.continuity_pass(self.x, self.v, self.rho, self.irho, self.rho_t, self.m, self.kind, nb.nb_start, nb.nb_list,
                            g.period, dt, prm.smoothing_length, kern, dim, prm.delta, prm.c0, eos, prm.rho0,
-                           prm.gamma, self.rho_new, self.p, self.drho)
+                           prm.gamma, self.rho_new, self.p, self.drho, self.work)
         self.rho, self.rho_new = self.rho_new, self.rho
         self._rates()
         power = self._wall_power()
