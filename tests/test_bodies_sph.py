@@ -1,0 +1,47 @@
+"""Bodies coupled to the SPH solver on reduced 2D still-water tanks (full versions: experiments/body_*.py).
+
+References: a body released at its equilibrium stays there (hydrostatic balance);
+a fixed submerged body feels the time-averaged vertical force ρ g V (Archimedes);
+the solver's call order drives the body's kick-drift-kick consistently.
+"""
+
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "experiments"))
+
+from body_tank import box_polygon, run, still_tank, submerged_tank  # noqa: E402
+
+pytestmark = pytest.mark.slow
+
+DX = 0.02
+
+
+def test_box_released_at_equilibrium_stays_there():
+    draft = 0.1
+    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=0.3, draft=draft,
+                                         cog=(0.0, 0.06), dofs=("heave", "pitch"))
+    t, motion, force, solver = run(particles, params, body, 0.6, every=10)
+    y0 = body.hydrostatics.cog_position[1]
+    heave = motion[:, 1] - y0
+    pitch = np.degrees(motion[:, 4])
+    assert np.max(np.abs(heave)) < 0.01 * draft
+    assert np.max(np.abs(pitch)) < 0.2
+    # the pairwise fluid force carries the weight on average
+    late = t > 0.2
+    assert np.mean(force[late, 1]) == pytest.approx(body.mass * 9.81, rel=0.02)
+
+
+def test_archimedes_on_a_fixed_submerged_box():
+    breadth, height = 0.2, 0.1
+    poly = box_polygon(breadth, height) - np.array([0.0, height / 2])
+    particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=DX, length=1.2, depth=0.3)
+    t, motion, force, solver = run(particles, params, body, 0.5, every=5)
+    late = t > 0.2
+    buoyancy = 1000.0 * 9.81 * breadth * height
+    assert np.mean(force[late, 1]) == pytest.approx(buoyancy, rel=0.01)
+    assert abs(np.mean(force[late, 0])) < 0.01 * buoyancy
+    np.testing.assert_allclose(motion[:, :2], [[0.6, -0.15]] * len(t), atol=1e-15)
