@@ -116,11 +116,12 @@ def min_image(r, period):
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, nb_start, nb_list, fill):
+def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, nb_start, nb_list, fill, cap):
     """Count (fill=False) or write (fill=True) the Verlet lists of sorted particles.
 
-    counts (N,) int64 receives the list lengths; nb_start (N+1,) the CSR offsets (input when filling);
-    nb_list the neighbour indices (int32). Fluid particles list all kinds, boundary particles fluid only.
+    counts (N,) int64 receives the list lengths; nb_start (N+1,) the offsets where each list is written
+    (input when filling), at most ``cap`` entries per particle; nb_list the neighbour indices (int32).
+    Fluid particles list all kinds, boundary particles fluid only.
     """
     n = x.shape[0]
     nx, ny, nz = ncell[0], ncell[1], ncell[2]
@@ -164,11 +165,22 @@ def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, n
                     ry = xi1 - x[j, 1]
                     rz = min_image(xi2 - x[j, 2], period[2])
                     if rx * rx + ry * ry + rz * rz < c2:
-                        if fill:
+                        if fill and cnt < cap:
                             nb_list[pos] = j
                             pos += 1
                         cnt += 1
         counts[i] = cnt
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def compact_lists(padded, stride, counts, nb_start, nb_list):
+    """Copy fixed-stride lists (``stride`` slots per particle) into the CSR arrays nb_start/nb_list."""
+    n = counts.shape[0]
+    for i in numba.prange(n):
+        s = nb_start[i]
+        b = i * stride
+        for k in range(counts[i]):
+            nb_list[s + k] = padded[b + k]
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -214,6 +226,11 @@ class NeighbourLists:
         self.counts = np.zeros(n, dtype=np.int64)
         self.nb_start = np.zeros(n + 1, dtype=np.int64)
         self.nb_list = np.zeros(max(16 * n, 1), dtype=np.int32)
+        self.pad_start = np.arange(n + 1, dtype=np.int64)
+        # slots per particle of the one-pass build (h = 1.3 dx lists hold about 28 in 2D, 130 in 3D);
+        # adapted to the longest list after every build
+        self.stride = 48 if grid.dim == 2 else 192
+        self.padded = np.zeros(0, dtype=np.int32)
         self.n_builds = 0
 
     def sort_keys(self, x):
@@ -226,14 +243,27 @@ class NeighbourLists:
         return self.order, -1
 
     def build_lists(self, x, kind):
-        """Build the Verlet lists of particles already sorted by cell (keys recomputed for the sorted order)."""
+        """Build the Verlet lists of particles already sorted by cell (keys recomputed for the sorted order).
+
+        One pass over the cell stencil writes fixed-stride lists (the stride is the longest list of the
+        previous build plus a margin; an overflow, detected by the counts, triggers a second pass with a
+        larger stride), which are then compacted into CSR arrays."""
         g = self.grid
+        n = x.shape[0]
         self.keys[:] = self.keys[self.order]
-        verlet_pass(x, kind, self.cell_start, self.keys, g.ncell, g.period, g.cutoff, g.dim,
-                    self.counts, self.nb_start, self.nb_list, False)
+        while True:
+            stride = self.stride
+            if self.padded.shape[0] < n * stride:
+                self.padded = np.zeros(n * stride, dtype=np.int32)
+            verlet_pass(x, kind, self.cell_start, self.keys, g.ncell, g.period, g.cutoff, g.dim,
+                        self.counts, self.pad_start[: n + 1] * stride, self.padded, True, stride)
+            longest = int(self.counts.max()) if n else 0
+            if longest <= stride:
+                break
+            self.stride = int(longest * 1.25) + 4
+        self.stride = max(self.stride, int(longest * 1.1) + 4)
         total = prefix_sum(self.counts, self.nb_start)
         if total > self.nb_list.shape[0]:
             self.nb_list = np.zeros(int(total * 1.2) + 16, dtype=np.int32)
-        verlet_pass(x, kind, self.cell_start, self.keys, g.ncell, g.period, g.cutoff, g.dim,
-                    self.counts, self.nb_start, self.nb_list, True)
+        compact_lists(self.padded, stride, self.counts, self.nb_start, self.nb_list)
         self.n_builds += 1
