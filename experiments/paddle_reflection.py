@@ -1,0 +1,95 @@
+"""Absorber reflection: the damping zone and a 1:5 plane beach, reflection coefficient |A_R|/|A_I| against
+wave period by Mansard & Funke (1980) least-squares separation over five probes (Goda & Suzuki's
+two-probe estimate from the outer pair is reported too).
+
+h = 0.24 m, dx = 0.02 m (h/dx = 12), λ = 0.7, 1.0, 1.5 m (kh = 2.15, 1.51, 1.01), H/λ = 0.03 (piston);
+a 1.6 m working section, then the absorber: damping zone 1.0 m (automatic strength) or a beach of slope
+0.2 whose toe is 1.6 m from the paddle (it reaches the still level 1.2 m further on). Probes at
+0.7..1.3 m every 0.15 m; the run lasts until the wave reflected from the absorber has reached the probes
+and been steady for two periods. Writes results/paddle_reflection.csv and .png.
+Run: python experiments/paddle_reflection.py [damping|slope]
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import sys
+
+import numpy as np
+
+from fsiwave.analysis.reflection import separate_amplitudes
+from paddle_common import RESULTS, paddle_toml, run_text
+
+DEPTH, DX, WORK = 0.24, 0.02, 1.6
+WAVELENGTHS = (0.7, 1.0, 1.5)
+PROBES = np.array([0.7, 0.85, 1.0, 1.15, 1.3])
+ABSORBERS = {"damping": dict(absorber="damping", absorber_length=1.0),
+             "slope": dict(absorber="slope", absorber_length=1.5, slope=0.2)}
+
+
+def run_case(kind, wavelength):
+    k = 2 * math.pi / wavelength
+    kh = k * DEPTH
+    omega = math.sqrt(9.81 * k * math.tanh(kh))
+    period = 2 * math.pi / omega
+    cg = 0.5 * omega / k * (1 + 2 * kh / math.sinh(2 * kh))
+    spec = ABSORBERS[kind]
+    # front to the absorber's far end and back to the farthest probe from the paddle, then two steady periods
+    travel = (WORK + spec["absorber_length"] + (WORK + spec["absorber_length"] - PROBES[0])) / cg
+    periods = math.ceil(1.5 + travel / period + 2.0)
+    text = paddle_toml("piston", DEPTH, wavelength, 0.015 * wavelength, DX, WORK + spec["absorber_length"],
+                       periods=float(periods), ramp=1.5, fit=2.0, probes=PROBES, **spec)
+    scene, result, wall = run_text(text, f"paddle_reflection_{kind}_{wavelength:g}")
+    amps = result.fit.complex_amplitude
+    # the fitted complex amplitude is of e^{-iωt}; separation expects the same convention
+    mf = separate_amplitudes(PROBES, amps, k, x_reference=PROBES[0])
+    gs = separate_amplitudes(PROBES[[0, 2]], amps[[0, 2]], k, x_reference=PROBES[0])
+    row = dict(absorber=kind, wavelength=wavelength, period=period, kh=kh, periods_run=periods,
+               reflection_mansard_funke=float(mf.reflection_coefficient), quality_mf=float(mf.quality),
+               residual_mf=float(mf.residual), reflection_goda_suzuki=float(gs.reflection_coefficient),
+               quality_gs=float(gs.quality), incident_amplitude=float(abs(mf.incident)),
+               target_amplitude=scene.theory_amplitude, particles=result.particles, steps=result.steps,
+               wall_seconds=wall)
+    print(row, flush=True)
+    return row
+
+
+def main(argv):
+    kinds = argv[1:] or list(ABSORBERS)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    for kind in kinds:
+        rows = [run_case(kind, lam) for lam in WAVELENGTHS]
+        with open(RESULTS / f"paddle_reflection_{kind}.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+    plot()
+
+
+def plot():
+    """Figure from the CSV files present."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for kind in ABSORBERS:
+        path = RESULTS / f"paddle_reflection_{kind}.csv"
+        if path.exists():
+            rows = list(csv.DictReader(open(path)))
+            ax.plot([float(r["period"]) for r in rows], [float(r["reflection_mansard_funke"]) for r in rows], "o-",
+                    label=f"{kind} (Mansard-Funke, 5 probes)")
+            ax.plot([float(r["period"]) for r in rows], [float(r["reflection_goda_suzuki"]) for r in rows], "x--",
+                    label=f"{kind} (Goda-Suzuki, 2 probes)")
+    ax.axhline(0.05, color="k", lw=0.8, ls=":")
+    ax.set_xlabel("wave period T (s)")
+    ax.set_ylabel("reflection coefficient |A_R| / |A_I|")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(RESULTS / "paddle_reflection.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

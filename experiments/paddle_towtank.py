@@ -1,0 +1,121 @@
+"""Experiment (a): the paper's tow tank (Fig. 3b): normalised amplitude vs distance from a floor-hinged flap
+at three particle diameters, and the spacing that keeps the loss below 10 % over six wavelengths.
+
+The paper's tank: L = 520 m, h = 40 m, λ ≈ 60 m, amplitude 2 m near the paddle, floor-hinged flap, a sloping
+beach (here the damping zone over the last wavelength inside L, which reflects less and costs fewer
+particles). Spacings D = 4, 2.857 and 2 m (λ/D = 15, 21, 30; H/D = 1, 1.4, 2: what this shared two-core
+machine could run in the time available), 16 periods (ramp 2, fit over the last 2): the wave has
+reached six wavelengths and is steady there. The paper's D ≈ 0.1 m (λ/D = 600)
+would need about 2.1 million particles and 0.9 million steps here (2·10^12 particle-steps, months on two
+cores), so the required spacing is extrapolated from the three runs: the loss over six wavelengths,
+1 - a(6λ)/a(0.5λ), is fitted as C D^p.
+
+Writes results/paddle_towtank.csv (amplitude vs distance per D), results/paddle_towtank_loss.csv,
+results/paddle_towtank.png and the run files. Run: python experiments/paddle_towtank.py [D ...]
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import sys
+
+import numpy as np
+
+from paddle_common import RESULTS, paddle_toml, run_text
+
+LENGTH, DEPTH, WAVELENGTH, AMPLITUDE = 520.0, 40.0, 60.0, 2.0
+SPACINGS = (4.0, 40.0 / 14.0, 2.0)
+
+
+def run_spacing(dx):
+    probes = np.arange(15.0, 420.0 + 1e-9, 7.5)
+    text = paddle_toml("flap", DEPTH, WAVELENGTH, AMPLITUDE, dx, LENGTH, "damping", WAVELENGTH, periods=16.0,
+                       ramp=2.0, fit=2.0, probes=probes)
+    scene, result, wall = run_text(text, f"paddle_towtank_D{dx:.3g}")
+    return scene, result, wall
+
+
+def loss_over_six(x, amp):
+    """1 - a(6.5 λ)/a(0.5 λ) from the fitted amplitudes averaged over ±λ/4 around each station."""
+    def around(x0):
+        sel = np.abs(x - x0) <= WAVELENGTH / 4
+        return float(np.mean(amp[sel]))
+    return 1.0 - around(6.5 * WAVELENGTH) / around(0.5 * WAVELENGTH)
+
+
+def main(argv):
+    spacings = [float(a) for a in argv[1:]] or list(SPACINGS)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    rows, losses = [], []
+    for dx in spacings:
+        cache = RESULTS / f"paddle_towtank_D{dx:.4g}.csv"
+        if cache.exists():  # one file per spacing, so that a long series can be run in pieces
+            part = list(csv.DictReader(open(cache)))
+            rows += [dict(D=float(q["D"]), x=float(q["x"]), amplitude=float(q["amplitude"]),
+                          normalised=float(q["normalised"])) for q in part if q["x"] != ""]
+            losses.append({k: float(v) for k, v in part[0].items() if k.startswith("run_")})
+            losses[-1] = {k[4:]: v for k, v in losses[-1].items()}
+            continue
+        scene, result, wall = run_spacing(dx)
+        x, amp = result.probes_x, result.amplitude
+        loss = loss_over_six(x, amp)
+        print(f"D = {dx:.3g} m: {result.particles} particles, {result.steps} steps, {wall:.0f} s wall, "
+              f"loss over 6 λ = {loss * 100:.1f} %, a(0.5λ)/Biésel = "
+              f"{np.mean(amp[np.abs(x - 30) <= 15]) / scene.theory_amplitude:.3f}", flush=True)
+        summary = dict(D=dx, wavelength_over_D=WAVELENGTH / dx, height_over_D=2 * AMPLITUDE / dx,
+                       loss_six_wavelengths=loss, particles=result.particles, steps=result.steps,
+                       wall_seconds=wall, biesel_amplitude=scene.theory_amplitude, stroke=scene.info["stroke"])
+        losses.append(summary)
+        part = [dict(D=dx, x=float(xi), amplitude=float(ai), normalised=float(ai / scene.theory_amplitude))
+                for xi, ai in zip(x, amp)]
+        rows += part
+        with open(cache, "w", newline="") as fh:
+            fields = list(part[0]) + [f"run_{k}" for k in summary]
+            w = csv.DictWriter(fh, fieldnames=fields)
+            w.writeheader()
+            for i, q in enumerate(part):
+                w.writerow({**q, **({f"run_{k}": v for k, v in summary.items()} if i == 0 else {})})
+    with open(RESULTS / "paddle_towtank.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    if len(losses) >= 2:
+        d = np.array([r["D"] for r in losses])
+        l = np.array([r["loss_six_wavelengths"] for r in losses])
+        p, logc = np.polyfit(np.log(d), np.log(l), 1)
+        d10 = math.exp((math.log(0.10) - logc) / p)
+        for r in losses:
+            r["fit_exponent_p"] = p
+            r["fit_D_for_10_percent"] = d10
+        print(f"loss ≈ {math.exp(logc):.3g} D^{p:.2f}: 10 % over six wavelengths needs D ≈ {d10:.3g} m "
+              f"(λ/D ≈ {WAVELENGTH / d10:.0f})", flush=True)
+    with open(RESULTS / "paddle_towtank_loss.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(losses[-1]))
+        w.writeheader()
+        w.writerows(losses)
+    _plot(rows, losses)
+
+
+def _plot(rows, losses):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for r in losses:
+        sel = [q for q in rows if q["D"] == r["D"]]
+        ax.plot([q["x"] / WAVELENGTH for q in sel], [q["normalised"] for q in sel], "o-", ms=3,
+                label=f"D = {r['D']:.3g} m (λ/D = {r['wavelength_over_D']:.0f})")
+    ax.axhline(0.9, color="k", lw=0.8, ls=":")
+    ax.set_xlabel("distance from the flap / λ")
+    ax.set_ylabel("a / a_Biésel")
+    ax.set_title("Tow tank (h = 40 m, λ = 60 m, a = 2 m): amplitude vs distance")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(RESULTS / "paddle_towtank.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,123 @@
+"""Side by side: a pedal tank and a piston paddle tank asked for the same wave (λ = 1 m, a = 0.02 m,
+h = 0.5 m, kh = 3.14, dx = 0.02 m: λ/dx = 50, h/dx = 25, H/dx = 2; coarse, to fit a shared two-core machine).
+
+Pedal: periodic, one wavelength long, the paper's deep-water design (ω² = g k, the Airy orbit at the bed
+scaled by the viscous pedal theory with the scheme's viscosity), 10 periods (ramp 3, fit over the last 3).
+At kh = π the free wave's frequency differs from √(g k) by 0.2 %, so both tanks make the same wave; at
+shallower depths the pedal wave at the free-wave frequency is resonant (the viscous theory sets its
+orbit, and the response takes tens of periods to settle), which is why this comparison is in deep water.
+Paddle: 2.2 m working section plus a 0.8 m damping zone, 7 periods (ramp 1.5, fit over the last 2).
+Test section: the pedal probes (anywhere: the wave is uniform) and the paddle probes at 1.5 λ ± λ/4
+(beyond the evanescent field). For each: amplitude error against the target, phase error against the
+linear prediction (pedal theory η phase; Biésel near field for the paddle, whose drive is X = (S/2) sin ωt),
+particles, steps, particles × steps, wall time, and the region free of evanescent effects (where the
+near-field series differs from the progressive wave by less than 1 % of its amplitude).
+Prints a Markdown table and saves it to results/pedal_vs_paddle.md (+ .csv).
+Run: python experiments/pedal_vs_paddle.py
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import numpy as np
+
+from fsiwave.theory import dispersion_k
+from paddle_common import RESULTS, paddle_toml, run_text
+
+WAVELENGTH, AMPLITUDE, DEPTH, DX = 1.0, 0.02, 0.5, 0.02
+
+
+def wrap(phase):
+    return (phase + math.pi) % (2 * math.pi) - math.pi
+
+
+def pedal_text():
+    return f"""
+[tank]
+kind = "pedal"
+depth = {DEPTH!r}
+length = {WAVELENGTH!r}
+[wave]
+wavelength = {WAVELENGTH!r}
+amplitude = {AMPLITUDE!r}
+omega_bar = 1.0
+mode = "deep-water"
+ramp_periods = 3.0
+[sph]
+dx = {DX!r}
+threads = 1
+[run]
+periods = 10.0
+[output]
+probes_x = [0.125, 0.375, 0.625, 0.875]
+fit_periods = 3.0
+"""
+
+
+def main():
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    rows = []
+    scene, result, wall = run_text(pedal_text(), "pedal_vs_paddle_pedal")
+    k = 2 * math.pi / WAVELENGTH
+    eta = complex(scene.theory.response.eta)
+    predicted = np.angle(eta * np.exp(1j * k * result.probes_x))
+    phase_err = np.degrees(wrap(result.phase - predicted))
+    rows.append(dict(method="pedal", amplitude_error_pct=100 * (result.mean_amplitude / AMPLITUDE - 1),
+                     theory_error_pct=100 * (result.mean_amplitude / scene.theory_amplitude - 1),
+                     phase_error_deg=float(np.mean(phase_err)), probe_spread_pct=100 * result.probe_spread,
+                     particles=result.particles, steps=result.steps,
+                     particle_steps=float(result.particles) * result.steps, wall_seconds=wall,
+                     simulated_periods=10.0, evanescent_free="whole tank (0..L)", tank_length=WAVELENGTH))
+    print(rows[-1], flush=True)
+
+    probes = np.concatenate([np.arange(0.1, 1.0, 0.05), np.arange(1.0, 2.2001, 0.1)])
+    text = paddle_toml("piston", DEPTH, WAVELENGTH, AMPLITUDE, DX, 3.0, "damping", 0.8, periods=7.0, ramp=1.5,
+                       fit=2.0, probes=probes)
+    scene, result, wall = run_text(text, "pedal_vs_paddle_paddle")
+    x = result.probes_x
+    design = scene.theory
+    near = design.near_field(x)
+    section = np.abs(x - 1.5 * WAVELENGTH) <= WAVELENGTH / 4
+    amp = float(np.mean(result.amplitude[section]))
+    phase_err = np.degrees(wrap(result.phase[section] - np.angle(near[section])))
+    # evanescent-free: |eta_near - eta_progressive| < 1 % of the progressive amplitude beyond this distance
+    xs = np.linspace(0.0, 2.0, 2001)
+    k0 = float(dispersion_k(design.omega, DEPTH))
+    progressive = design.near_field(xs[-1:]) * np.exp(1j * k0 * (xs - xs[-1]))
+    deviation = np.abs(design.near_field(xs) - progressive) / design.amplitude
+    x_free = float(xs[np.flatnonzero(deviation >= 0.01).max() + 1]) if np.any(deviation >= 0.01) else 0.0
+    rows.append(dict(method="paddle (piston)", amplitude_error_pct=100 * (amp / AMPLITUDE - 1),
+                     theory_error_pct=100 * (amp / design.amplitude - 1), phase_error_deg=float(np.mean(phase_err)),
+                     probe_spread_pct=100 * float(np.ptp(result.amplitude[section]) / amp),
+                     particles=result.particles, steps=result.steps,
+                     particle_steps=float(result.particles) * result.steps, wall_seconds=wall,
+                     simulated_periods=7.0, evanescent_free=f"x > {x_free:.3f} m ({x_free / DEPTH:.2f} h)",
+                     tank_length=3.0))
+    print(rows[-1], flush=True)
+    with open(RESULTS / "pedal_vs_paddle.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    table = [f"Same target wave: λ = {WAVELENGTH} m, a = {AMPLITUDE} m, h = {DEPTH} m (kh = {2 * math.pi * DEPTH:.3f}), "
+             f"dx = {DX} m, α = 0.01, one thread.", "",
+             "| | pedal | paddle (piston) |", "|---|---|---|"]
+    fields = [("amplitude error vs target at the test section (%)", "amplitude_error_pct", "{:+.1f}"),
+              ("amplitude error vs the method's linear theory (%)", "theory_error_pct", "{:+.1f}"),
+              ("phase error vs linear theory (deg)", "phase_error_deg", "{:+.1f}"),
+              ("amplitude spread over the test probes (%)", "probe_spread_pct", "{:.1f}"),
+              ("tank length (m)", "tank_length", "{:g}"),
+              ("particles", "particles", "{:d}"), ("steps", "steps", "{:d}"),
+              ("particles × steps", "particle_steps", "{:.3g}"), ("wall time (s)", "wall_seconds", "{:.0f}"),
+              ("simulated periods", "simulated_periods", "{:g}"),
+              ("region free of evanescent effects", "evanescent_free", "{}")]
+    for label, key, fmt in fields:
+        table.append(f"| {label} | " + " | ".join(fmt.format(r[key]) for r in rows) + " |")
+    text = "\n".join(table) + "\n"
+    print(text)
+    (RESULTS / "pedal_vs_paddle.md").write_text(text)
+
+
+if __name__ == "__main__":
+    main()
