@@ -31,7 +31,12 @@ def main():
     inner = (y > -0.9 * scene.config.tank.depth) & (y < -0.1 * scene.config.tank.depth)
     err_u = np.abs(np.abs(u[inner]) / u_th[inner] - 1).max()
     err_v = np.abs(np.abs(v[inner]) / v_th[inner] - 1).max()
+    shape = a / result.mean_amplitude
+    shape_u = np.abs(np.abs(u[inner]) * shape / u_th[inner] - 1).max()
+    shape_v = np.abs(np.abs(v[inner]) * shape / v_th[inner] - 1).max()
     summary = (f"max |u| error vs pedal theory {100 * err_u:.1f} %, |v| {100 * err_v:.1f} % (inner 80 % of the depth); "
+               f"scaled to the measured surface amplitude: |u| {100 * shape_u:.1f} %, |v| {100 * shape_v:.1f} %; "
+               f"mean u {1e3 * u_mean.min():+.2f} .. {1e3 * u_mean.max():+.2f} mm/s; "
                f"surface amplitude {result.mean_amplitude * 1e3:.3f} mm vs theory {a * 1e3:.3f} mm; "
                f"{result.particles} particles, wall {wall:.0f} s")
     print(summary)
@@ -43,6 +48,10 @@ def main():
     norm = a * omega
     ax.plot(np.abs(u) / norm, y / scene.config.tank.depth, "o", label="SPH |u|")
     ax.plot(np.abs(v) / norm, y / scene.config.tank.depth, "s", label="SPH |v|")
+    # The same profiles scaled to the measured surface amplitude: the shape, free of the amplitude error.
+    shape = a / result.mean_amplitude
+    ax.plot(np.abs(u) / norm * shape, y / scene.config.tank.depth, "o", mfc="none", label="SPH |u| × a/a_SPH")
+    ax.plot(np.abs(v) / norm * shape, y / scene.config.tank.depth, "s", mfc="none", label="SPH |v| × a/a_SPH")
     ax.plot(airy / norm, y / scene.config.tank.depth, "k-", label="Airy deep water e^{ky}")
     ax.plot(u_th / norm, y / scene.config.tank.depth, "--", label="pedal theory |u|")
     ax.plot(v_th / norm, y / scene.config.tank.depth, ":", label="pedal theory |v|")
