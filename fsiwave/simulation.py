@@ -329,10 +329,17 @@ class Simulation:
             attrs["steady"] = bool(np.all(fit.steady))
         for key, value in scene.info.items():
             attrs[f"scene_{key}"] = value
+        groups, columns = {}, {}
+        recorders = [g.recorder for g in self.solver.driven if getattr(g, "recorder", None) is not None]
+        for i, recorder in enumerate(recorders):  # floating bodies' motion and load histories
+            name = "/body" if i == 0 else f"/body_{i}"
+            groups[name] = recorder.arrays()
+            if hasattr(recorder, "columns"):
+                columns[name] = recorder.columns()
         path = None
         if writer is not None:
             path = writer.finish(time, scene.probes_x, eta, amplitude, attrs, phase=phase,
-                                 diagnostics=diagnostics, profile=profile)
+                                 diagnostics=diagnostics, profile=profile, groups=groups, columns=columns)
         return RunResult(amplitude=amplitude, phase=phase, fit=fit, target_amplitude=scene.target_amplitude,
                          theory_amplitude=scene.theory_amplitude, probes_x=np.asarray(scene.probes_x),
                          time=time, eta=eta, diagnostics=diagnostics, particles=particles, steps=total_steps,

@@ -145,3 +145,26 @@ def test_restart_from_a_missing_checkpoint_is_an_error(tmp_path):
     with pytest.raises(SimulationError, match="run.restart"):
         Simulation(scene, progress=False, solver_factory=WaveSolver).run()
     assert not (tmp_path / "run.h5").exists()
+
+
+class _Recorder:
+    def arrays(self):
+        return {"time": np.arange(3.0), "motion": np.zeros((3, 6))}
+
+    @staticmethod
+    def columns():
+        return {"motion": ("x", "y", "z", "roll", "pitch", "yaw")}
+
+
+class _Body:
+    indices = np.zeros(0, dtype=int)
+    recorder = _Recorder()
+
+
+def test_driven_groups_with_a_recorder_are_written_under_body(tmp_path):
+    scene = _scene(tmp_path)
+    scene = Scene(**{**scene.__dict__, "driven": (_Body(),)})
+    Simulation(scene, progress=False, solver_factory=WaveSolver).run()
+    with h5py.File(tmp_path / "run.h5") as f:
+        assert f["body/time"].shape == (3,) and f["body/motion"].shape == (3, 6)
+        assert list(f["body/motion"].attrs["columns"]) == ["x", "y", "z", "roll", "pitch", "yaw"]

@@ -11,6 +11,9 @@ Layout (SI units; n_t samples, n_p probes; documented in ``docs/tank.md``)::
     /profile/y              (n_y,)       heights of a vertical column of velocity probes (m), attribute x (m)
     /profile/vel            (n_t, n_y, dim)  velocity at those probes (m/s)
     /snapshots/NNNN/{pos, vel, pressure, kind}   particle state, attribute time (s)
+    /body/<name>            (n_b, ...)   a floating body's recorder arrays (time, motion, forces; see
+                                         docs/bodies.md), column names in each dataset's attribute columns;
+                                         /body_1, ... for further bodies
     root attributes: particles, steps, wall_seconds, particle_steps_per_second, version, config (TOML
     text), target_amplitude (m), theory_amplitude (m), omega (rad/s), status ("complete" or
     "interrupted") and any further scalars the run adds.
@@ -76,13 +79,14 @@ class RunWriter:
         self.n_snapshots += 1
 
     def finish(self, time, probes_x, eta, amplitude, attrs: dict, phase=None, diagnostics: dict | None = None,
-               profile: dict | None = None, groups: dict | None = None) -> Path:
+               profile: dict | None = None, groups: dict | None = None, columns: dict | None = None) -> Path:
         """Write the histories and root attributes, close, and move the file to ``path``; return it.
 
         ``time`` (n_t,) s; ``probes_x`` (n_p,) m; ``eta`` (n_t, n_p) m; ``amplitude``/``phase`` (n_p,);
         ``attrs`` root attributes (numbers or strings); ``diagnostics`` {name: (n_t,)}; ``profile``
         {"x": float, "y": (n_y,), "vel": (n_t, n_y, dim)}; ``groups`` {"/body": {name: array}} for other
-        writers' datasets.
+        writers' datasets, with ``columns`` {"/body": {name: column names}} stored as each dataset's
+        ``columns`` attribute.
         """
         f = self._file
         time = np.asarray(time, dtype=float)
@@ -106,7 +110,10 @@ class RunWriter:
         for group_name, datasets in (groups or {}).items():
             group = f.require_group(group_name)
             for name, values in datasets.items():
-                group.create_dataset(name, data=np.asarray(values))
+                ds = group.create_dataset(name, data=np.asarray(values))
+                names = (columns or {}).get(group_name, {}).get(name)
+                if names is not None:
+                    ds.attrs["columns"] = [str(c) for c in names]
         f.attrs["schema"] = SCHEMA_VERSION
         for key, value in attrs.items():
             f.attrs[key] = value
