@@ -1,0 +1,338 @@
+"""``fsiwave rao``: RAO sweep of one hull over wave periods (or wavelengths) in pedal and/or paddle tanks.
+
+``fsiwave rao --config FILE.toml [--out DIR] [--method pedal|paddle|both] [--scheduler ADDRESS]
+[--workers N] [--set section.key=value]...`` runs one tank point per swept value and wavemaker
+(:func:`run_rao_point`), stores each point atomically under ``DIR/points/`` as it finishes (a rerun
+skips the points already there), and writes ``DIR/rao.csv`` and ``DIR/rao.h5`` (columns of
+:data:`fsiwave.analysis.rao.CSV_COLUMNS`, the SPH points followed by the 2D linear potential-flow
+reference of :func:`fsiwave.theory.bem2d.section_rao` at the same frequencies) and ``DIR/rao.png``
+(RAO against λ/L, every method and the reference on one figure). Bad input exits with code 2 and a
+message naming the key.
+
+One point (SI units):
+
+- **pedal**: a periodic pedal tank (deep-water orbit design, ω = √(gk)) holding the smallest whole
+  number m of wavelengths that reaches ``tank.length``, the wavelength nudged so that m λ is a whole
+  number of spacings; the body at mid-tank; the tank starts inside the steady pedal wave
+  (:func:`fsiwave.scenes.body.start_with_pedal_wave`); a relaxation zone centred half a tank away
+  (±(L/2 − B/2 − λ/2), B the hull length) relaxes the fluid velocity toward the pedal theory's field at
+  rate up to 3ω, so the body's own waves do not circulate. Fit window: the last ``output.fit_periods``
+  periods.
+- **paddle**: the paddle tank of the config's ``[paddle]``/``[beach]`` sections, the body 2λ (at least
+  3h) from the paddle, the absorber behind it; the fit window ends when the wave reflected by the body
+  and re-reflected by the paddle is back at the body (3 x_b / c_g after the ramp's middle) and starts
+  two periods after the front has passed the body.
+- The incident wave at the body centre comes from a second run of the same tank without the body
+  (probe at the body's x, same window). RAOs: heave |z|/a, pitch |θ|/(ka), phases relative to the
+  incident crest at the body centre (:mod:`fsiwave.analysis.rao`).
+- Pedal only: ``returned_fraction``, the amplitude of the body's disturbance (body run minus
+  body-free run) that comes back to the body after one trip round the tank, relative to what left
+  it, from two-probe incident/reflected separation of the disturbance on each side of the body.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+import time as wallclock
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["add_arguments", "run", "run_rao_point", "point_config", "reference_points", "RELAXATION_RATE"]
+
+RELAXATION_RATE = 3.0
+"""Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
+G = 9.81
+
+
+def add_arguments(parser):
+    """Register the options of ``fsiwave rao``."""
+    parser.add_argument("--config", metavar="FILE.toml", required=True,
+                        help="scene file with [body] (mesh, draft...) and [sweep] (periods or wavelengths)")
+    parser.add_argument("--out", metavar="DIR", default="rao", help="output folder (default: ./rao)")
+    parser.add_argument("--method", choices=("pedal", "paddle", "both"), default=None,
+                        help="wavemaker(s) of the sweep (default: sweep.method)")
+    parser.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                        help="address of a running Dask scheduler (needs fsiwave[sweep]); default: local processes")
+    parser.add_argument("--workers", type=int, default=None, help="local worker processes (default: 1 or 2 by cores)")
+    parser.add_argument("--set", dest="overrides", metavar="SECTION.KEY=VALUE", action="append", default=[],
+                        help="override one key (value parsed as TOML); repeatable, applied last")
+    parser.add_argument("--no-relaxation", action="store_true",
+                        help="pedal tank without the relaxation zone (the body's waves circulate)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+
+
+# ------------------------------------------------------------------------------------------- one point
+
+def point_config(base, point):
+    """The tank config of one sweep ``point`` built on ``base`` (a validated Config with a body) and a
+    dict of its figures: omega (rad/s), k (rad/m), wavelength (m), body_x (m), window (t_start, t_end) s,
+    probes (x of the incident probe and of the separation probes, m). Raises ConfigError naming a key."""
+    from fsiwave.scenes.config import ConfigError
+    from fsiwave.theory import dispersion_k, group_speed
+
+    tank, sph, sweep = base.tank, base.sph, base.sweep
+    dx, h = sph.dx, tank.depth
+    if point.method == "pedal":
+        lam0 = point.wavelength if point.wavelength is not None else G * point.period ** 2 / (2 * math.pi)
+        m = max(1, math.ceil(tank.length / lam0 - 1e-9))
+        n_cells = max(4 * m, round(m * lam0 / dx))
+        length = n_cells * dx
+        lam = length / m
+        k = 2 * math.pi / lam
+        omega = math.sqrt(G * k)
+        x_b = 0.5 * length
+        values = {"tank.kind": "pedal", "tank.length": length, "wave.wavelength": lam,
+                  "wave.amplitude": 0.5 * sweep.steepness * lam, "wave.omega_bar": 1.0, "wave.mode": "deep-water",
+                  "body.x": x_b}
+        ramp = base.wave.ramp_periods
+        periods, fit = base.run.periods, base.output.fit_periods
+    elif point.method == "paddle":
+        if point.wavelength is not None:
+            lam = point.wavelength
+            k = 2 * math.pi / lam
+            omega = math.sqrt(G * k * math.tanh(k * h))
+        else:
+            omega = 2 * math.pi / point.period
+            k = float(dispersion_k(omega, h, G))
+            lam = 2 * math.pi / k
+        period = 2 * math.pi / omega
+        cg = float(group_speed(k, h, G))
+        x_b = round(max(2.0 * lam, 3.0 * h) / dx) * dx
+        beach = base.beach.length or lam
+        length = round((x_b + 0.75 * lam + beach) / dx) * dx
+        ramp = base.wave.ramp_periods
+        t_back = 0.5 * ramp * period + 3 * x_b / cg
+        t_start = 0.5 * ramp * period + x_b / cg + 0.5 * ramp * period + 2 * period
+        if t_back - t_start < period:
+            raise ConfigError(f"wave.ramp_periods: the fit window before the paddle's re-reflection reaches the "
+                              f"body is shorter than one period at λ = {lam:.4g} m; shorten the ramp")
+        periods = t_back / period
+        fit = (t_back - t_start) / period
+        values = {"tank.kind": "paddle", "tank.length": length, "wave.wavelength": lam,
+                  "wave.amplitude": 0.5 * sweep.steepness * lam, "body.x": x_b, "beach.length": beach}
+    else:
+        raise ConfigError(f"sweep.method: unknown wavemaker {point.method!r}")
+    values["run.periods"] = float(periods)
+    values["output.fit_periods"] = float(fit)
+    values["wave.ramp_periods"] = float(ramp)
+    values["output.probes_x"] = [x_b]
+    values["output.profile_x"] = -1.0
+    config = base.with_values(values)
+    period = 2 * math.pi / omega
+    t_end = config.run.periods * period
+    window = (t_end - config.output.fit_periods * period, t_end)
+    return config, {"omega": omega, "k": k, "wavelength": lam, "body_x": x_b, "window": window,
+                    "tank_length": config.tank.length}
+
+
+def _separation_probes(x_b, half_body, k_r, depth):
+    """Two probe pairs (m) on each side of the body, beyond its evanescent near field, spaced λ_r/4."""
+    lam_r = 2 * math.pi / k_r
+    first = half_body + 0.5 * depth
+    left = [x_b - first - 0.25 * lam_r, x_b - first]
+    right = [x_b + first, x_b + first + 0.25 * lam_r]
+    return left + right
+
+
+def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True) -> dict:
+    """Run one RAO point (body-free run, then the run with the body) and return its results.
+
+    ``point``: a :class:`fsiwave.sweep.SweepPoint`; ``config_text``: the sweep's TOML scene;
+    ``overrides``: ``--set`` strings; ``relaxation``: the pedal tank's relaxation zone. Returns the
+    :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
+    (measured/target − 1), ``returned_fraction`` (pedal, -), ``steady``, ``tank_length``, ``body_x`` (m),
+    ``wall_seconds_free`` (s) and ``particles_free``/``steps_free`` of the body-free run.
+    """
+    from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.analysis.rao import incident_from_probe, motion_rao_from_columns
+    from fsiwave.analysis.reflection import separate_amplitudes
+    from fsiwave.scenes import build_scene
+    from fsiwave.scenes.body import add_pedal_relaxation, attach_body, scene_body, start_with_pedal_wave
+    from fsiwave.scenes.config import BodyConfig, load_config
+    from fsiwave.simulation import Simulation
+    from fsiwave.theory import dispersion_k
+
+    base = load_config(text=config_text, overrides=overrides)
+    config, fig = point_config(base, point)
+    omega, k, x_b = fig["omega"], fig["k"], fig["body_x"]
+    h, length = config.tank.depth, config.tank.length
+    t0, t1 = fig["window"]
+
+    free_config = config.replace(body=BodyConfig())
+    body = scene_body(build_scene(config))
+    half_body = 0.5 * float(np.ptp(np.asarray(body.outline)[:, 0]))
+    k_r = float(dispersion_k(omega, h, G))
+    probes = [x_b]
+    if point.method == "pedal":
+        probes += _separation_probes(x_b, half_body, k_r, h)
+    probe_values = {"output.probes_x": probes}
+    free_config = free_config.with_values(probe_values)
+    config = config.with_values(probe_values)
+
+    zone = 0.0
+    if point.method == "pedal":
+        zone = 0.5 * length - half_body - 0.5 * fig["wavelength"] if relaxation else 0.0
+    zone_centre = (x_b + 0.5 * length) % length
+
+    def tank_scene(with_body: bool):
+        if point.method != "pedal":
+            return build_scene(config if with_body else free_config)
+        scene = start_with_pedal_wave(build_scene(free_config))
+        if with_body:
+            scene = attach_body(scene, body_config=config.body)
+        if zone > 2 * config.sph.dx:
+            scene = add_pedal_relaxation(scene, zone, RELAXATION_RATE * omega, centre=zone_centre)
+        return scene
+
+    start = wallclock.perf_counter()
+    free_scene = tank_scene(False)
+    free = Simulation(free_scene, write=False, progress=False).run()
+    wall_free = wallclock.perf_counter() - start
+
+    scene = tank_scene(True)
+    start = wallclock.perf_counter()
+    result = Simulation(scene, write=False, progress=False).run()
+    wall = wallclock.perf_counter() - start
+    record = scene_body(scene).recorder.arrays()
+
+    k_incident = k if point.method == "pedal" else None
+    incident, incident_fit = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G,
+                                                 t_start=t0, t_end=t1, k=k_incident)
+    # The recorder samples every (variable) time step: resample on the probes' uniform clock.
+    t_body, motion = record["time"], record["motion"]
+    grid = result.time[(result.time >= t_body[0]) & (result.time <= t_body[-1])]
+    resampled = np.stack([np.interp(grid, t_body, motion[:, j]) for j in range(motion.shape[1])], axis=1)
+    rao = motion_rao_from_columns(grid, resampled, omega, incident, h, g=G, t_start=t0, t_end=t1, k=k_incident)
+    row = rao.to_point(point.method, particles=result.particles, steps=result.steps, wall_seconds=wall,
+                       extra_residual=float(incident_fit.residual)).as_row()
+    target = float(free_scene.theory_amplitude)
+    extra = {"incident_target": target, "incident_error": abs(incident) / target - 1.0,
+             "incident_theory": float(scene.theory_amplitude), "steady": bool(rao.steady and incident_fit.steady),
+             "tank_length": length, "body_x": x_b, "window_start": t0, "window_end": t1,
+             "particles_free": int(free.particles), "steps_free": int(free.steps), "wall_seconds_free": wall_free,
+             "returned_fraction": math.nan, "relaxation_half_width": zone}
+    if point.method == "pedal":
+        # Disturbance of the body = body run - body-free run at the same probes; separate it on each side.
+        n = min(result.time.size, free.time.size)
+        dist = result.eta[:n, 1:] - free.eta[:n, 1:]
+        fit = fit_harmonic(result.time[:n], dist, omega, t_start=t0, t_end=t1)
+        amps = np.asarray(fit.complex_amplitude)
+        xs = np.asarray(probes[1:])
+        left = separate_amplitudes(xs[:2], amps[:2], k_r, x_reference=xs[1])
+        right = separate_amplitudes(xs[2:], amps[2:], k_r, x_reference=xs[2])
+        # left side: right-going = came back round the tank; left-going = leaving the body (and vice versa)
+        returned = abs(left.incident) + abs(right.reflected)
+        outgoing = abs(right.incident) + abs(left.reflected)
+        extra["returned_fraction"] = float(returned / outgoing) if outgoing > 0 else math.nan
+        extra["radiated_amplitude"] = float(0.5 * outgoing)
+    row.update(extra)
+    return row
+
+
+# -------------------------------------------------------------------------------------------- reference
+
+def reference_points(inputs: dict, omegas, depth: float, incident: str, method: str) -> list:
+    """RAOPoints of the 2D linear reference for a body (``inputs`` from
+    :func:`fsiwave.scenes.body.body_reference_inputs`) at ``omegas`` (rad/s) in ``depth`` (m);
+    ``incident`` "deep" (pedal) or "airy" (paddle); rows named ``method``."""
+    from fsiwave.analysis.rao import points_from_section
+    from fsiwave.theory.bem2d import section_rao
+
+    start = wallclock.perf_counter()
+    dofs = tuple(d for d in inputs["dofs"] if d in ("surge", "heave", "pitch"))
+    res = section_rao(inputs["polygon"], np.asarray(omegas, dtype=float), depth, inputs["mass"], inputs["cog"],
+                      inputs["inertia_pitch"], dofs=dofs, incident=incident)
+    points = points_from_section(res, method=method, wall_seconds=wallclock.perf_counter() - start)
+    # plain floats, so that the CSV holds numbers and not numpy scalar reprs
+    return [dataclasses.replace(p, **{f.name: float(getattr(p, f.name)) for f in dataclasses.fields(p)
+                                      if f.type == "float"}) for p in points]
+
+
+# ----------------------------------------------------------------------------------------------- output
+
+def write_outputs(out_dir: Path, rows: list, reference: list, body_length: float) -> dict:
+    """Write rao.csv, rao.h5 and rao.png under ``out_dir`` from SPH ``rows`` (dicts) and ``reference``
+    RAOPoints; return their paths."""
+    import h5py
+
+    from fsiwave.analysis.rao import CSV_COLUMNS, RAOPoint, write_rao_csv
+    from fsiwave.analysis.rao_plots import plot_rao
+
+    points = [RAOPoint(**{c: r[c] for c in CSV_COLUMNS}) for r in rows] + list(reference)
+    csv_path = out_dir / "rao.csv"
+    write_rao_csv(csv_path, points)
+    h5_path = out_dir / "rao.h5"
+    tmp = out_dir / ".rao.h5.tmp"
+    with h5py.File(tmp, "w") as f:
+        grp = f.create_group("rao")
+        for c in CSV_COLUMNS:
+            values = [getattr(p, c) for p in points]
+            if c == "method":
+                grp.create_dataset(c, data=np.array(values, dtype=h5py.string_dtype()))
+            else:
+                grp.create_dataset(c, data=np.asarray(values))
+        extra = sorted({k for r in rows for k in r} - set(CSV_COLUMNS))
+        ex = f.create_group("sph_extra")
+        ex.create_dataset("method", data=np.array([r["method"] for r in rows], dtype=h5py.string_dtype()))
+        for name in extra:
+            ex.create_dataset(name, data=np.asarray([float(r.get(name, math.nan)) for r in rows]))
+        f.attrs["columns"] = ",".join(CSV_COLUMNS)
+        f.attrs["body_length"] = float(body_length)
+    tmp.replace(h5_path)
+    png = plot_rao(points, body_length, path=out_dir / "rao.png",
+                   reference_methods=("bem2d", "bem2d-pedal"))
+    return {"csv": csv_path, "h5": h5_path, "png": Path(png)}
+
+
+def run(args) -> int:
+    """Run the sweep of the command line; return the exit code (0 on success)."""
+    from fsiwave.scenes import build_scene
+    from fsiwave.scenes.body import body_reference_inputs
+    from fsiwave.scenes.config import ConfigError, load_config
+    from fsiwave.sweep import default_workers, run_sweep, sweep_points
+
+    path = Path(args.config)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ConfigError(f"--config: file {str(path)!r} not found") from None
+    base = load_config(text=text, overrides=args.overrides)
+    if not base.body.mesh:
+        raise ConfigError("body.mesh: an RAO sweep needs a body (set [body] mesh and draft)")
+    if base.tank.dim != 2:
+        raise ConfigError("tank.dim: RAO sweeps are 2D (the linear reference is a 2D section)")
+    points = sweep_points(base, args.method)
+    workers = args.workers if args.workers is not None else default_workers()
+    if workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {workers}")
+    # Check every point's scene before spending time on any run.
+    for p in points:
+        point_config(base, p)
+    inputs = body_reference_inputs(build_scene(point_config(base, points[0])[0]))
+    # The reference is solved with G at x = 0 (phases refer to the body centre wherever it floats).
+    shift = np.array([float(inputs["cog"][0]), 0.0])
+    inputs["cog"], inputs["polygon"] = inputs["cog"] - shift, inputs["polygon"] - shift
+    out_dir = Path(args.out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = run_sweep(points, run_rao_point, out_dir, runner_args=(text, tuple(args.overrides),
+                                                                     not args.no_relaxation),
+                        workers=workers, scheduler=args.scheduler, progress=not args.quiet)
+    rows = [results[p.key] for p in points]
+    reference = []
+    for method, incident, name in (("pedal", "deep", "bem2d-pedal"), ("paddle", "airy", "bem2d")):
+        omegas = sorted(r["omega"] for r in rows if r["method"] == method)
+        if omegas:
+            dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 25)
+            reference += reference_points(inputs, np.union1d(dense, omegas), base.tank.depth, incident, name)
+    body_length = float(np.ptp(inputs["polygon"][:, 0]))
+    paths = write_outputs(out_dir, rows, reference, body_length)
+    if not args.quiet:
+        for r in rows:
+            print(f"{r['method']:6s} T = {r['period']:.4g} s  λ/L = {r['wavelength'] / body_length:5.2f}  "
+                  f"heave {r['heave_amplitude']:.3f}  pitch {r['pitch_amplitude']:.3f}  "
+                  f"incident {r['incident_amplitude'] * 1e3:.2f} mm ({100 * r['incident_error']:+.1f} % vs target)")
+        print(f"wrote {paths['csv']}, {paths['h5']}, {paths['png']}", file=sys.stderr)
+    return 0

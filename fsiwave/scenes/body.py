@@ -1,0 +1,229 @@
+"""Attaching a floating body (and, in a pedal tank, relaxation zones) to any tank scene.
+
+``attach_body(scene)`` takes a built tank :class:`~fsiwave.scenes.base.Scene` whose config has
+``body.mesh`` set and returns a new scene with
+
+- the rigid body of ``fsiwave.bodies.body_from_config`` at ``body.x``, floating at its hydrostatic
+  equilibrium, its boundary particles appended (group code = its index in ``driven``) and a
+  :class:`~fsiwave.bodies.BodyRecorder` attached (one row every ``record_every`` steps);
+- the fluid lattice carved around the hull (cells outside it by at least dx/4 are kept); the
+  indices of the tank's own driven groups are renumbered accordingly (only fluid is removed);
+- the solver box raised to hold the hull's freeboard.
+
+``add_pedal_relaxation(scene, half_width, sigma_max)`` adds, in a periodic pedal tank, a
+:class:`fsiwave.sph.relaxation.RelaxationZone` centred half a tank away from the body, that relaxes
+the fluid velocity toward the pedal theory's own field (the linear viscous solution of the scene's
+design, with the wavemaker's ramp): the incident wave passes it unchanged while the waves the body
+radiates and scatters decay across it instead of circulating round the periodic tank.
+
+All lengths in m, SI units.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from fsiwave.scenes.base import Scene
+from fsiwave.scenes.config import GRAVITY, ConfigError
+from fsiwave.sph.state import FLUID, Particles
+
+__all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scene_body", "body_reference_inputs",
+           "RHO0"]
+
+RHO0 = 1000.0
+"""Reference density of water (kg/m^3), as in the tank scenes."""
+
+
+def _take(particles: Particles, keep: np.ndarray) -> Particles:
+    """The particles selected by the boolean mask ``keep`` (ids renumbered by the caller's concatenate)."""
+    fields = {name: getattr(particles, name)[keep] for name in
+              ("pos", "vel", "rho", "pressure", "mass", "kind", "acc", "normal", "group")}
+    return Particles(**fields)
+
+
+def scene_body(scene: Scene):
+    """The :class:`fsiwave.bodies.RigidBody` among a scene's driven groups, or None."""
+    from fsiwave.bodies import RigidBody
+
+    return next((g for g in scene.driven if isinstance(g, RigidBody)), None)
+
+
+def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
+    """A copy of ``scene`` with the floating body of ``scene.config.body`` (or of ``body_config``, a
+    :class:`~fsiwave.scenes.config.BodyConfig` that then replaces the scene config's ``[body]``).
+
+    ``record_every``: the body recorder keeps every n-th step. Raises ConfigError naming the
+    ``body.*`` key for a body that cannot be built (bad mesh, unstable, outside the fluid).
+    """
+    from fsiwave.bodies import BodyRecorder, body_from_config, outside_body
+
+    config = scene.config
+    if body_config is not None:
+        config = config.replace(body=body_config)
+    cb, dim, dx = config.body, config.tank.dim, config.sph.dx
+    if not cb.mesh:
+        raise ConfigError("body.mesh: no body mesh given")
+    if not (isinstance(record_every, int) and record_every >= 1):
+        raise ValueError(f"record_every: must be an integer >= 1, got {record_every!r}")
+    params = scene.params
+    layers = params.wall_layers
+    group = len(scene.driven)
+    h = config.tank.depth
+    x_hi = float(params.domain_max[0])
+    try:
+        body = body_from_config(cb.mesh, mass=cb.mass if cb.mass > 0 else None,
+                                draft=None if cb.mass > 0 else cb.draft, cog=tuple(cb.cog) or None, x=cb.x,
+                                dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=RHO0,
+                                n_layers=layers, h_over_dx=config.sph.h_factor, g=GRAVITY, group=group,
+                                tank=((float(params.domain_min[0]), -h + dx) + ((0.0,) if dim == 3 else ()),
+                                      (x_hi, math.inf) + ((config.tank.width,) if dim == 3 else ())))
+    except ValueError as exc:
+        text = str(exc)
+        key = text.split(":", 1)[0].strip() if ":" in text else "mesh"
+        known = {f.name for f in dataclasses.fields(cb)}
+        raise ConfigError(f"body.{key if key in known else 'mesh'}: {text}") from None
+    body.recorder = BodyRecorder(every=record_every)
+
+    old = scene.particles
+    keep = np.ones(old.n, dtype=bool)
+    fluid = old.kind == FLUID
+    keep[fluid] = outside_body(body, old.pos[fluid], clearance=0.25 * dx)
+    new_index = np.cumsum(keep) - 1
+    carved = _take(old, keep)
+    solid = body.particles()
+    particles = Particles.concatenate([carved, solid])
+    body.place_indices(carved.n)
+
+    driven = []
+    for grp in scene.driven:
+        indices = getattr(grp, "indices", None)
+        if indices is not None and len(indices):
+            if not np.all(keep[indices]):
+                raise ConfigError("body.x: the hull overlaps the wavemaker's particles")
+            grp.indices = new_index[np.asarray(indices)]
+        driven.append(grp)
+    driven.append(body)
+
+    top = float(np.max(solid.pos[:, 1])) + 2 * config.sph.h_factor * dx
+    if top > params.domain_max[1]:
+        domain_max = list(params.domain_max)
+        domain_max[1] = top
+        params = dataclasses.replace(params, domain_max=tuple(domain_max))
+
+    info = dict(scene.info)
+    info.update({"body_mass": float(body.mass), "body_x": float(body.x[0]), "body_y": float(body.x[1]),
+                 "body_particles": int(solid.n), "fluid_removed": int(np.count_nonzero(~keep))})
+    return dataclasses.replace(scene, config=config, particles=particles, params=params, driven=tuple(driven),
+                               info=info)
+
+
+def add_pedal_relaxation(scene: Scene, half_width: float, sigma_max: float, n_table: int = 64,
+                         centre: float | None = None) -> Scene:
+    """A copy of a pedal-tank ``scene`` with a relaxation zone toward the pedal theory's wave.
+
+    The zone is centred at ``centre`` (m; default half a tank length from the body, or from x = 0
+    without one), over ±``half_width``
+    (m), with rate ``sigma_max`` (1/s) at its centre; the target is the scene's linear viscous pedal
+    solution (``scene.theory.response``) tabulated at ``n_table`` depths, times the wavemaker's ramp.
+    Raises ValueError for a scene that is not a pedal tank or a zone that reaches the body.
+    """
+    from fsiwave.sph.relaxation import RelaxationZone
+
+    config = scene.config
+    if config.tank.kind != "pedal" or scene.theory is None or not hasattr(scene.theory, "response"):
+        raise ValueError("scene: relaxation toward the pedal solution needs a pedal tank scene")
+    length = config.tank.length
+    body = scene_body(scene)
+    x_body = float(body.x[0]) if body is not None else 0.0
+    if centre is None:
+        centre = (x_body + 0.5 * length) % length
+    if body is not None:
+        half_body = 0.5 * float(np.ptp(np.asarray(body.outline)[:, 0]))
+        if half_width > 0.5 * length - half_body:
+            raise ValueError(f"half_width: a zone of ±{half_width:g} m centred {0.5 * length:g} m from the body "
+                             f"reaches the hull (half-length {half_body:g} m)")
+    response = scene.theory.response
+    h = config.tank.depth
+    y = np.linspace(-h, 0.0, n_table)
+    u = np.asarray(response.u(y), dtype=complex)
+    w = np.asarray(response.v(y), dtype=complex)
+    ramp_driver = next((g for g in scene.driven if hasattr(g, "ramp") and hasattr(g.ramp, "factor")), None)
+
+    def ramp(t, _r=ramp_driver.ramp if ramp_driver is not None else None):
+        return 1.0 if _r is None else _r.factor(t)[0]
+
+    zone = RelaxationZone(centre=centre, half_width=float(half_width), sigma_max=float(sigma_max), y_grid=y,
+                          u_profile=u, w_profile=w, k=float(scene.theory.k), omega=float(scene.omega), ramp=ramp,
+                          period_length=length, dim=config.tank.dim)
+    info = dict(scene.info)
+    info.update({"relaxation_centre": centre, "relaxation_half_width": float(half_width),
+                 "relaxation_sigma_max": float(sigma_max)})
+    return dataclasses.replace(scene, driven=scene.driven + (zone,), info=info)
+
+
+def body_reference_inputs(scene: Scene) -> dict:
+    """The inputs of the 2D linear reference (``fsiwave.theory.bem2d.section_rao``) for a scene's body.
+
+    Returns {"polygon": (n, 2) hull outline in tank axes at rest (m), "mass" (kg/m), "cog" (x, y) (m),
+    "inertia_pitch" (kg·m²/m about G), "dofs": the free DOFs}. Raises ValueError without a 2D body.
+    """
+    body = scene_body(scene)
+    if body is None or scene.config.tank.dim != 2:
+        raise ValueError("scene: needs a 2D scene with a body")
+    outline = np.asarray(body.outline, dtype=float)[:, :2]
+    placed = body.x[:2] + (outline - body._cog_body[:2]) @ body.rotation[:2, :2].T
+    return {"polygon": placed, "mass": float(body.mass),
+            "cog": np.asarray(body.x[:2], dtype=float).copy(), "inertia_pitch": float(body.inertia_tank[2, 2]),
+            "dofs": tuple(body.dofs)}
+
+
+def start_with_pedal_wave(scene: Scene) -> Scene:
+    """A copy of a body-free pedal-tank ``scene`` that starts inside its own steady wave instead of at rest.
+
+    A pedal tank driven at ω = √(gk) in finite depth is detuned from the free wave by
+    1 − √tanh(kh): started from rest it beats with the free mode at that small frequency difference and
+    needs tens of periods to settle. Here every fluid particle is moved by the linear viscous pedal
+    solution's displacement at t = 0 and given its velocity (``scene.theory.response``, evaluated at the
+    particle's mean depth), and the bottom starts on its orbit without a ramp, so the transient is only
+    the discretisation's adjustment. Densities keep their still-water values (in the deep-water limit the
+    particle paths are isobars). Raises ValueError for a scene that is not a pedal tank or already has a body.
+    """
+    config = scene.config
+    if config.tank.kind != "pedal" or scene.theory is None or not hasattr(scene.theory, "response"):
+        raise ValueError("scene: a pedal-tank scene is needed to start inside the pedal wave")
+    if scene_body(scene) is not None:
+        raise ValueError("scene: start the wave before attaching the body (the hull carving follows the surface)")
+    response, k = scene.theory.response, float(scene.theory.k)
+    old = scene.particles
+    fluid = np.flatnonzero(old.kind == FLUID)
+    h = config.tank.depth
+    y0 = np.clip(old.pos[fluid, 1], -h, 0.0)
+    phase = np.exp(1j * k * old.pos[fluid, 0])
+    xi_x, xi_y = response.displacement(y0)
+    u, w = response.u(y0), response.v(y0)
+    pos, vel = old.pos.copy(), old.vel.copy()
+    pos[fluid, 0] += np.real(np.asarray(xi_x) * phase)
+    pos[fluid, 1] += np.real(np.asarray(xi_y) * phase)
+    vel[fluid, 0] = np.real(np.asarray(u) * phase)
+    vel[fluid, 1] = np.real(np.asarray(w) * phase)
+    pos[fluid, 0] %= config.tank.length
+    particles = dataclasses.replace(old, pos=pos, vel=vel)
+    from fsiwave.motions import Ramp
+
+    driven = []
+    for grp in scene.driven:
+        if hasattr(grp, "ramp") and isinstance(grp.ramp, Ramp):
+            grp = dataclasses.replace(grp, ramp=Ramp(0.0))
+        driven.append(grp)
+    # The crests raise the fluid column the solver's Mach check measures; c0 follows (≈ 1 % here).
+    from fsiwave.sph import sound_speed
+
+    speed = float(np.max(np.hypot(vel[fluid, 0], vel[fluid, 1])))
+    c0 = max(float(scene.params.c0), sound_speed(h + 2.0 * float(abs(response.eta)), speed, GRAVITY))
+    params = dataclasses.replace(scene.params, c0=c0)
+    info = dict(scene.info)
+    info.update({"warm_start": True, "c0": c0})
+    return dataclasses.replace(scene, particles=particles, params=params, driven=tuple(driven), info=info)
