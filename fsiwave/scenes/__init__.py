@@ -15,7 +15,9 @@ __all__ = ["build_scene", "Config", "ConfigError", "load_config", "dump_toml"]
 
 
 def build_scene(config: Config):
-    """Assemble the :class:`~fsiwave.scenes.base.Scene` of a validated config by dispatching on tank.kind."""
+    """Assemble the :class:`~fsiwave.scenes.base.Scene` of a validated config by dispatching on tank.kind
+    (with the floating body of ``[body]`` attached by :func:`fsiwave.scenes.body.attach_body` when
+    ``body.mesh`` is set)."""
     kind = config.tank.kind
     try:
         module = importlib.import_module(f"fsiwave.scenes.{kind}")
@@ -23,4 +25,9 @@ def build_scene(config: Config):
         if exc.name == f"fsiwave.scenes.{kind}":
             raise ConfigError(f"tank.kind: the {kind!r} tank is not available in this version") from None
         raise
-    return module.build(config)
+    scene = module.build(config)
+    if config.body.mesh:
+        from fsiwave.scenes.body import attach_body
+
+        scene = attach_body(scene)
+    return scene
