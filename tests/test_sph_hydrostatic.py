@@ -10,8 +10,9 @@ RHO, G = 1000.0, 9.81
 
 
 def _check_column(s, x_line, z_line, depth, dx, dim):
-    # pressure on a vertical line, away from the free surface (>= 3 dx below) and from the bottom
-    y = -np.arange(3 * dx, depth - 2 * dx + 1e-9, dx)
+    # pressure on a vertical line away from the free surface, i.e. below the surface layer where the
+    # kernel is truncated (2h = 3 dx at h = 1.5 dx, plus 2 dx), and 2 dx above the bottom
+    y = -np.arange(5 * dx, depth - 2 * dx + 1e-9, dx)
     pts = np.c_[np.full(y.size, x_line), y] if dim == 2 else np.c_[np.full(y.size, x_line), y, np.full(y.size, z_line)]
     _, p = s.probe(pts)
     rel = p / (RHO * G * (-y)) - 1.0

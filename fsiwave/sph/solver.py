@@ -171,6 +171,14 @@ class Solver:
         self.n_steps = 0
         self.wall_work = 0.0
         self._apply_kinematics(self.t)
+        lo = np.asarray(prm.domain_min)
+        hi = np.asarray(prm.domain_max)
+        for k, idx in enumerate(self._group_pub):
+            pos = self.x[idx, :dim]
+            bad = np.flatnonzero(np.any((pos < lo) | (pos > hi) | ~np.isfinite(pos), axis=1))
+            if bad.size:
+                raise ValueError(f"driven[{k}].kinematics: at t0 = {self.t} s particle {int(idx[bad[0]])} is outside "
+                                 f"the domain {prm.domain_min}..{prm.domain_max} (at {pos[bad[0]].tolist()})")
         self._rebuild()
         kern, eos, slip = self._codes
         from .eos import pressure_from_density
