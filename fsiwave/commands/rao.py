@@ -161,9 +161,14 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     h, length = config.tank.depth, config.tank.length
     t0, t1 = fig["window"]
 
-    free_config = config.replace(body=BodyConfig())
     body = scene_body(build_scene(config))
     half_body = 0.5 * float(np.ptp(np.asarray(body.outline)[:, 0]))
+    # Put the hull's ends on lattice cell faces (x = j dx), where the carving leaves exactly the cells outside.
+    dx = config.sph.dx
+    x_b = half_body + round((x_b - half_body) / dx) * dx
+    config = config.with_values({"body.x": x_b})
+    fig["body_x"] = x_b
+    free_config = config.replace(body=BodyConfig())
     k_r = float(dispersion_k(omega, h, G))
     probes = [x_b]
     if point.method == "pedal":

@@ -1,0 +1,203 @@
+"""RAO points: relaxation zone against its closed form, body attachment, the warm pedal start against Airy,
+one reduced SPH RAO point against the 2D linear potential-flow reference, and the command's bad input."""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fsiwave.scenes import build_scene
+from fsiwave.scenes.config import ConfigError, load_config
+from fsiwave.sph.relaxation import RelaxationZone
+from fsiwave.sph.state import FLUID, MOVING
+
+ROOT = Path(__file__).resolve().parents[1]
+BOX = ROOT / "experiments" / "hulls_rao" / "box_030.stl"  # 0.3 m long, 0.16 m high, keel at y = 0
+
+
+def _zone(**kw):
+    y = np.linspace(-0.3, 0.0, 31)
+    args = dict(centre=1.0, half_width=0.5, sigma_max=4.0, y_grid=y, u_profile=0.1 * np.exp(3 * y) * (1 + 0.5j),
+                w_profile=0.1j * np.exp(3 * y), k=3.0, omega=5.4, period_length=2.0)
+    args.update(kw)
+    return RelaxationZone(**args)
+
+
+def test_relaxation_keeps_the_target_and_damps_the_rest_at_the_closed_form_rate():
+    """v = target + d becomes target + d exp(-sigma(x) dt), sigma = sigma_max (1 - |x - c|/w)^2 (periodic)."""
+    rng = np.random.default_rng(3)
+    n = 400
+    zone = _zone()
+    x = np.zeros((n, 3))
+    x[:, 0] = rng.uniform(0.0, 2.0, n)
+    x[:, 1] = rng.uniform(-0.3, 0.0, n)
+    t, dt = 0.37, 0.01
+    target = zone.target_velocity(x[:, 0], x[:, 1], t)
+    d = rng.normal(size=(n, 3))
+    v = np.zeros((n, 3))
+    v[:, :2] = target + d[:, :2]
+    v[:, 2] = d[:, 2]
+    kind = np.full(n, FLUID, dtype=np.int32)
+    kind[:10] = MOVING
+    v_before = v.copy()
+    zone.fluid_hook(t, dt, x, v, kind)
+    dist = np.abs(x[:, 0] - 1.0)
+    sigma = 4.0 * np.clip(1 - dist / 0.5, 0, 1) ** 2
+    expected = v_before.copy()
+    f = np.exp(-sigma * dt)[:, None]
+    expected[:, :2] = target + d[:, :2] * f
+    expected[:, 2] = d[:, 2] * f[:, 0]
+    expected[:10] = v_before[:10]  # only fluid is relaxed
+    np.testing.assert_allclose(v, expected, rtol=1e-10, atol=1e-12)
+    # a particle exactly on the target stays there
+    on = np.zeros((1, 3))
+    on[0, :2] = zone.target_velocity([1.1], [-0.1], t)[0]
+    pos = np.array([[1.1, -0.1, 0.0]])
+    zone.fluid_hook(t, dt, pos, on, np.array([FLUID], dtype=np.int32))
+    np.testing.assert_allclose(on[0, :2], zone.target_velocity([1.1], [-0.1], t)[0], rtol=1e-6)
+
+
+def test_relaxation_zone_wraps_round_a_periodic_tank_and_refuses_bad_input():
+    zone = _zone(centre=0.1)
+    np.testing.assert_allclose(zone.rate([1.9, 0.3]), [4.0 * (1 - 0.2 / 0.5) ** 2, 4.0 * (1 - 0.2 / 0.5) ** 2])
+    with pytest.raises(ValueError, match="half_width"):
+        _zone(half_width=1.5)
+    with pytest.raises(ValueError, match="y_grid"):
+        _zone(y_grid=np.array([0.0, -0.1]), u_profile=np.zeros(2), w_profile=np.zeros(2))
+    with pytest.raises(ValueError, match="sigma_max"):
+        _zone(sigma_max=-1.0)
+
+
+PEDAL = f"""
+[tank]
+kind = "pedal"
+depth = 0.3
+length = 2.0
+[wave]
+wavelength = 1.0
+amplitude = 0.0075
+[sph]
+dx = 0.02
+threads = 1
+[output]
+probes_x = [1.0]
+[body]
+mesh = "{BOX}"
+draft = 0.08
+cog = [0.0, 0.05]
+x = 1.15
+"""
+
+
+def test_attached_body_carves_exactly_its_cells_and_keeps_the_wavemaker_indices():
+    """Hull ends on cell faces (x = 1.0 .. 1.3, keel at -0.08): 15 x 4 cells of fluid removed."""
+    config = load_config(text=PEDAL)
+    bare = build_scene(config.replace(body=type(config.body)()))
+    scene = build_scene(config)
+    removed = bare.n_fluid - scene.n_fluid
+    assert removed == round(0.3 / 0.02) * round(0.08 / 0.02)
+    bottom_old, bottom_new = bare.driven[0], scene.driven[0]
+    np.testing.assert_array_equal(scene.particles.pos[bottom_new.indices], bare.particles.pos[bottom_old.indices])
+    assert np.all(scene.particles.kind[bottom_new.indices] == MOVING)
+    body = scene.driven[-1]
+    assert np.all(scene.particles.group[body.indices] == len(scene.driven) - 1)
+    assert body.mass == pytest.approx(1000.0 * 0.3 * 0.08, rel=1e-6)
+    assert scene.params.domain_max[1] >= float(np.max(scene.particles.pos[body.indices, 1]))
+
+
+def test_attach_body_bad_input_names_the_body_key():
+    with pytest.raises(ConfigError, match=r"^body\.x"):
+        build_scene(load_config(text=PEDAL.replace("x = 1.15", "x = 0.05")))
+    with pytest.raises(ConfigError, match=r"^body\.mesh"):
+        build_scene(load_config(text=PEDAL.replace(str(BOX), str(BOX.with_name("missing.stl")))))
+
+
+def test_warm_pedal_start_is_the_deep_water_airy_wave():
+    """Deep-water design: the particle displacement and velocity of the start are Airy's
+    (ξ_y = a e^{ky} cos kx, u = aω e^{ky} cos kx) outside the viscous boundary layers of the linear
+    viscous solution (thickness √(2ν/ω) ≈ 0.012 m here at the surface and at the bottom)."""
+    from fsiwave.scenes.body import start_with_pedal_wave
+
+    config = load_config(text=PEDAL)
+    bare = build_scene(config.replace(body=type(config.body)()))
+    warm = start_with_pedal_wave(bare)
+    fluid = np.flatnonzero(bare.particles.kind == FLUID)
+    y0 = bare.particles.pos[fluid, 1]
+    x0 = bare.particles.pos[fluid, 0]
+    upper = (y0 > -0.15) & (y0 < -0.03)
+    k, omega, a = 2 * math.pi, math.sqrt(9.81 * 2 * math.pi), 0.0075
+    xi_y = warm.particles.pos[fluid, 1] - y0
+    np.testing.assert_allclose(xi_y[upper], a * np.exp(k * y0[upper]) * np.cos(k * x0[upper]), atol=0.02 * a)
+    u = warm.particles.vel[fluid, 0]
+    np.testing.assert_allclose(u[upper], a * omega * np.exp(k * y0[upper]) * np.cos(k * x0[upper]),
+                               atol=0.02 * a * omega)
+    assert warm.driven[0].ramp.duration == 0.0
+
+
+REDUCED = f"""
+[tank]
+kind = "pedal"
+depth = 0.2
+length = 1.8
+[wave]
+wavelength = 1.8
+ramp_periods = 1.0
+[sph]
+dx = 0.025
+threads = 1
+[run]
+periods = 5.0
+[output]
+fit_periods = 3.0
+[body]
+mesh = "{BOX}"
+draft = 0.08
+cog = [0.0, 0.05]
+[sweep]
+wavelengths = [1.8]
+steepness = 0.015
+"""
+
+
+def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
+    """Coarse 2D box (length 12 dx, draft 3.2 dx) in a periodic pedal tank one wavelength long
+    (λ/L_body = 6, ka = 0.047), no relaxation zone, so the reference is bem2d's periodic tank of the
+    same length with the deep-water incident wave. Tolerance 20 % on |heave|/a and 20° on its phase:
+    at 3 particles over the draft the wetted depth and the hull's effective beam are uncertain by about
+    dx/2 (6 % of the draft, 4 % of the beam per side), and the fit window is only 3 periods."""
+    from fsiwave.commands.rao import run_rao_point
+    from fsiwave.sweep import SweepPoint
+    from fsiwave.theory.bem2d import section_rao
+
+    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), REDUCED, relaxation=False)
+    assert row["method"] == "pedal" and row["tank_length"] == pytest.approx(1.8)
+    assert row["omega"] == pytest.approx(math.sqrt(9.81 * 2 * math.pi / 1.8))
+    poly = np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]])
+    mass = 1000.0 * 0.3 * 0.08
+    inertia = mass * (0.3 ** 2 + 0.16 ** 2) / 12 + mass * 0.03 ** 2  # uniform box about G (0.05 above the keel)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ref = section_rao(poly, row["omega"], 0.2, mass, (0.0, -0.03), inertia, dofs=("heave", "pitch"),
+                          incident="deep", tank_length=row["tank_length"])
+    heave = complex(ref.rao[1])
+    assert row["heave_amplitude"] == pytest.approx(abs(heave), rel=0.20)
+    assert abs((row["heave_phase"] - math.degrees(np.angle(heave)) + 180) % 360 - 180) < 20
+    assert 0 < row["incident_amplitude"] < 0.1 and math.isfinite(row["returned_fraction"])
+
+
+def test_rao_command_bad_input_exits_2_naming_the_key(tmp_path, capsys):
+    from fsiwave.cli import main
+
+    no_body = tmp_path / "nobody.toml"
+    no_body.write_text("[sweep]\nwavelengths = [1.0]\n")
+    assert main(["rao", "--config", str(no_body), "--out", str(tmp_path / "o")]) == 2
+    assert "body.mesh" in capsys.readouterr().err
+    no_sweep = tmp_path / "nosweep.toml"
+    no_sweep.write_text(REDUCED.split("[sweep]")[0])
+    assert main(["rao", "--config", str(no_sweep), "--out", str(tmp_path / "o")]) == 2
+    assert "sweep.periods" in capsys.readouterr().err
+    assert not (tmp_path / "o" / "rao.csv").exists()
