@@ -124,3 +124,35 @@ def test_free_piston_and_fluid_conserve_momentum():
     assert abs(e["wall_work"] / lost - 1) < 0.02, (e["wall_work"], lost)
     gained = e["kinetic"] + e["elastic"]
     assert 0.5 * lost < gained <= e["wall_work"]
+
+
+def test_killed_run_resumes_from_its_periodic_checkpoint(tmp_path):
+    """advance() with periodic checkpoints: a run stopped mid-way (here by an exception in the callback)
+    resumes from its last checkpoint and ends bit-for-bit where the uninterrupted run ends."""
+    t_end = 0.012
+    parts, prm, body = build()
+    ref = Solver(parts, prm, driven=[body])
+    ref.advance(t_end)
+
+    class Killed(Exception):
+        pass
+
+    def kill(s):
+        if s.t > 0.0075:
+            raise Killed
+
+    ck = tmp_path / "periodic.h5"
+    parts, prm, body_b = build()
+    b = Solver(parts, prm, driven=[body_b])
+    try:
+        b.advance(t_end, callback=kill, checkpoint_path=ck, checkpoint_every=0.003)
+    except Killed:
+        pass
+    parts, prm, body_c = build(u0=0.0)
+    c = Solver.from_checkpoint(ck, driven=[body_c])
+    assert 0.006 <= c.t <= 0.0075 + 1e-9
+    c.advance(t_end, checkpoint_path=ck, checkpoint_every=0.003)
+    assert c.t == ref.t == t_end and c.n_steps == ref.n_steps
+    np.testing.assert_array_equal(c.particles.pos, ref.particles.pos)
+    np.testing.assert_array_equal(c.particles.vel, ref.particles.vel)
+    assert Solver.from_checkpoint(ck, driven=[build()[2]]).t == t_end

@@ -324,13 +324,23 @@ class Solver:
         self._vmax2, self._amax2 = vmax2, amax2
         return dt
 
-    def advance(self, t_end: float, callback=None) -> int:
+    def advance(self, t_end: float, callback=None, checkpoint_path=None, checkpoint_every: float | None = None) -> int:
         """Step until ``t == t_end`` exactly (the last steps are shortened); returns the number of steps.
 
-        ``callback(solver)``, if given, is called after every step.
+        ``callback(solver)``, if given, is called after every step. With ``checkpoint_path`` and
+        ``checkpoint_every`` (s of physical time) a checkpoint is written after the first step that reaches
+        each multiple of ``checkpoint_every`` and at t_end; a run killed at any moment and resumed with
+        ``Solver.from_checkpoint(path).advance(t_end, ...)`` ends with the uninterrupted result.
         """
         if t_end < self.t:
             raise ValueError(f"t_end: {t_end} s is before the current time {self.t} s")
+        if (checkpoint_path is None) != (checkpoint_every is None):
+            raise ValueError("checkpoint_every: give both checkpoint_path and checkpoint_every, or neither")
+        if checkpoint_every is not None and not checkpoint_every > 0:
+            raise ValueError(f"checkpoint_every: must be positive, got {checkpoint_every}")
+        next_ck = None
+        if checkpoint_every is not None:
+            next_ck = (math.floor(self.t / checkpoint_every + 1e-9) + 1) * checkpoint_every
         steps = 0
         while self.t < t_end:
             dt = self.stable_dt()
@@ -347,6 +357,10 @@ class Solver:
             steps += 1
             if callback is not None:
                 callback(self)
+            if next_ck is not None and (self.t >= next_ck * (1 - 1e-12) or self.t == t_end):
+                self.save_checkpoint(checkpoint_path)
+                while next_ck <= self.t * (1 + 1e-12):
+                    next_ck += checkpoint_every
         return steps
 
     # ------------------------------------------------------------ diagnostics
