@@ -121,9 +121,9 @@ def random_scene(dim, n=300, seed=0):
     return x, v, rho, m, kind, accw, L, period
 
 
-@pytest.mark.parametrize("dim", [2, 3])
-@pytest.mark.parametrize("kern", [WENDLAND, CUBIC])
-def test_fast_loops_match_naive_twin(dim, kern):
+@pytest.mark.parametrize("dim, kern, slip", [(2, WENDLAND, 0), (2, CUBIC, 0), (3, WENDLAND, 0), (3, CUBIC, 0),
+                                             (2, WENDLAND, 1), (3, WENDLAND, 1)])
+def test_fast_loops_match_naive_twin(dim, kern, slip):
     x, v, rho, m, kind, accw, L, period = random_scene(dim, n=250 if dim == 2 else 400, seed=dim + 3 * kern)
     n = len(x)
     h = 0.06
@@ -153,14 +153,14 @@ def test_fast_loops_match_naive_twin(dim, kern):
     rho_w = rho_new.copy()
     v_visc = np.zeros((n, 3))
     irho = np.zeros(n)
-    eq.wall_pass(X, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, 0, 0,
+    eq.wall_pass(X, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, slip, 0,
                  rho0, c0, gamma, v_visc, irho)
     a = np.zeros((n, 3))
     eq.momentum_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g,
-                     alpha, nu, c0, 0, a, np.zeros((n, 10)))
+                     alpha, nu, c0, slip, a, np.zeros((n, 10)))
     force = np.zeros((n, 3))
     eq.boundary_force_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim,
-                           alpha, nu, c0, 0, force)
+                           alpha, nu, c0, slip, force)
 
     # naive twin
     xs = X[:, :dim]
@@ -193,6 +193,8 @@ def test_fast_loops_match_naive_twin(dim, kern):
     rho_full = np.where(fl, rho_n, np.where(has, tait_inv(np.where(has, pw, 0), rho0, c0, gamma), rho0))
     p_full = np.where(fl, p_n, np.where(has, pw, 0.0))
     vvis = np.where((wall & has)[:, None], 2 * vs - (W[:, :, None] * vs[None, :, :]).sum(1) / np.where(has, sw, 1)[:, None], vs)
+    if slip == 1:  # free slip: walls keep their own velocity and get no viscous interaction
+        vvis = vs.copy()
     np.testing.assert_allclose(v_visc[:, :dim], vvis, rtol=1e-9, atol=1e-9)
     # momentum on fluid
     pres = -m[None, :] * (p_full[:, None] + p_full[None, :]) / (rho_full[:, None] * rho_full[None, :])
@@ -201,8 +203,10 @@ def test_fast_loops_match_naive_twin(dim, kern):
     eta2 = 0.01 * h * h
     inv_rho_bar = 0.5 * (1 / rho_full[:, None] + 1 / rho_full[None, :])
     pi_ = np.where(ur < 0, -alpha * h * c0 * ur / (r**2 + eta2) * inv_rho_bar, 0.0)
+    visc = np.ones((n, n)) if slip == 0 else (fl[:, None] & fl[None, :]).astype(float)
+    pi_ = pi_ * visc
     pair_a = ((pres - m[None, :] * pi_) * Fm)[:, :, None] * d
-    lam = m[None, :] * nu * (rho_full[:, None] + rho_full[None, :]) / (rho_full[:, None] * rho_full[None, :]) * Fm * r**2 / (r**2 + eta2)
+    lam = visc * m[None, :] * nu * (rho_full[:, None] + rho_full[None, :]) / (rho_full[:, None] * rho_full[None, :]) * Fm * r**2 / (r**2 + eta2)
     pair_a = pair_a + lam[:, :, None] * uv
     acc = pair_a.sum(axis=1) + g[:dim]
     scale = np.abs(acc[fl]).max()
