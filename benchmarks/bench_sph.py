@@ -3,7 +3,9 @@
 2D tanks of about 5k, 20k and 80k particles and 3D tanks (periodic across) of about 20k and 100k, each on
 1 and 2 threads (numba.set_num_threads). Everything in a step is included (kicks, drift, neighbour
 maintenance, continuity, walls, momentum). Prints a Markdown table and writes a CSV to benchmarks/results/.
-The machine load (os.getloadavg) is recorded before and after every case: other jobs share the cores.
+The machine load (os.getloadavg) is recorded before and after every case: other jobs share the cores,
+so the CPU time of the process is reported too (particle-steps per CPU-second: with idle cores and perfect
+scaling, the wall-clock rate on k threads is k times this).
 
     python benchmarks/bench_sph.py [--seconds 4] [--cases 2d-5k 2d-20k ...] [--threads 1 2]
 """
@@ -63,6 +65,7 @@ def measure(name, threads, seconds):
     load0 = os.getloadavg()[0]
     builds0 = s.nbl.n_builds
     steps = 0
+    c0 = time.process_time()
     t0 = time.perf_counter()
     while True:
         s.step()
@@ -70,7 +73,12 @@ def measure(name, threads, seconds):
         el = time.perf_counter() - t0
         if el > seconds and steps >= 5:
             break
+    cpu = time.process_time() - c0
     load1 = os.getloadavg()[0]
+    t_rb = time.perf_counter()
+    for _ in range(3):
+        s._rebuild()  # a forced neighbour-list rebuild (sort + lists), for flows that trigger them often
+    rebuild_us = 1e6 * (time.perf_counter() - t_rb) / 3
     nb = s.nbl
     fluid = parts.kind == 0
     entries = float(np.diff(nb.nb_start)[s.kind == 0].mean())
@@ -79,9 +87,10 @@ def measure(name, threads, seconds):
     support_ratio = (prm.support / prm.cutoff) ** dim
     return dict(case=name, dim=dim, particles=parts.n, fluid=int(fluid.sum()), threads=threads, steps=steps,
                 seconds=round(el, 3), particle_steps_per_s=round(parts.n * steps / el),
+                particle_steps_per_cpu_s=round(parts.n * steps / cpu),
                 us_per_step=round(1e6 * el / steps, 1), list_entries_per_fluid=round(entries, 1),
                 neighbours_in_support_est=round(entries * support_ratio, 1),
-                rebuilds=s.nbl.n_builds - builds0, bytes_per_particle=round(solver_bytes(s) / parts.n),
+                rebuilds=s.nbl.n_builds - builds0 - 3, rebuild_us=round(rebuild_us), bytes_per_particle=round(solver_bytes(s) / parts.n),
                 load_before=round(load0, 2), load_after=round(load1, 2))
 
 
@@ -99,8 +108,8 @@ def main(argv=None):
             rows.append(r)
             print(f"{name:8s} threads={th}: {r['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s "
                   f"({r['particles']} particles, load {r['load_before']}->{r['load_after']})", flush=True)
-    cols = ["case", "particles", "threads", "particle_steps_per_s", "us_per_step", "list_entries_per_fluid",
-            "neighbours_in_support_est", "rebuilds", "steps", "bytes_per_particle", "load_before", "load_after"]
+    cols = ["case", "particles", "threads", "particle_steps_per_s", "particle_steps_per_cpu_s", "us_per_step", "list_entries_per_fluid",
+            "neighbours_in_support_est", "rebuilds", "rebuild_us", "steps", "bytes_per_particle", "load_before", "load_after"]
     print()
     print(f"Machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, numba "
           f"{numba.__version__} ({numba.threading_layer()} threads), {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC")

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from fsiwave.errors import SimulationError
-from fsiwave.sph import FLUID, Particles, Solver, SPHParams, fluid_block, sound_speed, wall_block
+from fsiwave.sph import FLUID, Solver, SPHParams, fluid_block, sound_speed
 from fsiwave.sph.tanks import still_water_tank
 
 

@@ -37,9 +37,9 @@ def channel(length, height, dx, c0, u0=0.0, gravity=0.0, piston_layers=0, period
     fl.vel[:, 0] = u0
     blocks.append(fl)
     xlo, xhi = (0.0, length) if periodic else (-t, length + t)
-    x0 = 0.0 if periodic else 0.0
-    blocks.append(wall_block((x0, -t), (xhi, 0.0), dx, 1000.0, WALL))
-    blocks.append(wall_block((x0, height), (xhi, height + t), dx, 1000.0, WALL))
+    # bottom and top walls start at x = 0; in a closed channel the piston block covers the corners x < 0
+    blocks.append(wall_block((0.0, -t), (xhi, 0.0), dx, 1000.0, WALL))
+    blocks.append(wall_block((0.0, height), (xhi, height + t), dx, 1000.0, WALL))
     piston = None
     if not periodic:
         # the piston face covers the corners too, so that it receives the whole fluid force
@@ -49,10 +49,10 @@ def channel(length, height, dx, c0, u0=0.0, gravity=0.0, piston_layers=0, period
     parts = Particles.concatenate(blocks)
     if not periodic:
         piston = np.flatnonzero(parts.kind == MOVING)
-    dom_lo = (xlo - dx, -t - dx)
-    dom_hi = (xhi + dx + (0 if periodic else 0.0), height + t + dx)
     if periodic:
         dom_lo, dom_hi = (0.0, -t - dx), (length, height + t + dx)
+    else:
+        dom_lo, dom_hi = (xlo - dx, -t - dx), (xhi + dx, height + t + dx)
     params = SPHParams(dim=2, dx=dx, c0=c0, domain_min=dom_lo, domain_max=dom_hi, periodic=(periodic, False),
                        gravity=(0.0, -gravity), slip=slip, **kw)
     return parts, params, piston

@@ -1,6 +1,5 @@
 """Kernel moments and a plain-numpy twin of every neighbour loop of fsiwave.sph, on small random sets."""
 
-import math
 
 import numpy as np
 import pytest

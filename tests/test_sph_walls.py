@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from fsiwave.sph import FLUID, MOVING, WALL, Particles, Solver, SPHParams, fluid_block, wall_block
+from fsiwave.sph import FLUID, MOVING, Particles, Solver, SPHParams, fluid_block, wall_block
 from test_sph_helpers import Piston, channel
 
 

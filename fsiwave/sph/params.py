@@ -8,7 +8,7 @@ public constructor takes the readable names.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

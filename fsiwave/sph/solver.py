@@ -34,7 +34,7 @@ from . import equations as eq
 from .integrator import fluid_energies, kick, kick_drift
 from .neighbours import Grid, NeighbourLists, max_displacement2
 from .params import SPHParams
-from .state import BODY, FLUID, MOVING, WALL, Particles
+from .state import BODY, FLUID, MOVING, Particles
 
 _STATE_ARRAYS = ("x", "v", "a", "acc_w", "v_visc", "force", "x_build", "rho", "irho", "p", "m", "rho_t", "drho",
                  "kind", "pub")
