@@ -159,7 +159,7 @@ def test_fast_loops_match_naive_twin(dim, kern, slip):
                      alpha, nu, c0, slip, a, np.zeros((n, 10)))
     force = np.zeros((n, 3))
     eq.boundary_force_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim,
-                           alpha, nu, c0, slip, force)
+                           alpha, nu, c0, slip, force, 1.0)
 
     # naive twin
     xs = X[:, :dim]

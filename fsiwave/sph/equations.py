@@ -49,9 +49,9 @@ def _pack_continuity(x, v, irho, rho_t, m, kind, work):
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, dim, delta, c0, eos, rho0,
-                     gamma, rho_new, p, drho):
+                     gamma, rho_new, p, drho, grad_scale):
     n = work.shape[0]
-    sig = kernel_sigma(kern, dim, h) / (h * h)
+    sig = grad_scale * kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
     cdiff = -2.0 * delta * h * c0
     half = 0.5 * dt
@@ -85,7 +85,7 @@ def _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, di
 
 
 def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, dt, h, kern, dim,
-                    delta, c0, eos, rho0, gamma, rho_new, p, drho, work):
+                    delta, c0, eos, rho0, gamma, rho_new, p, drho, work, grad_scale=1.0):
     """Advance fluid densities over dt with the continuity rate at mid-step positions, then apply the EOS.
 
     Mid-step separations are r_ij - dt/2 v_ij (positions are at the end of the drift, velocities at
@@ -95,7 +95,7 @@ def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, 
     """
     _pack_continuity(x, v, irho, rho_t, m, kind, work)
     _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, dim, delta, c0, eos, rho0,
-                     gamma, rho_new, p, drho)
+                     gamma, rho_new, p, drho, float(grad_scale))
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
@@ -181,9 +181,9 @@ def _pack_momentum(x, v_visc, irho, p, m, kind, slip, work):
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
-def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a):
+def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a, grad_scale):
     n = work.shape[0]
-    sig = kernel_sigma(kern, dim, h) / (h * h)
+    sig = grad_scale * kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     ahc = alpha * h * c0
@@ -233,22 +233,23 @@ def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity,
 
 
 def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
-                  alpha, nu, c0, slip, a, work):
+                  alpha, nu, c0, slip, a, work, grad_scale=1.0):
     """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
     Morris laminar viscosity and gravity; boundary particles get a = 0 here. irho = 1/rho (m^3/kg);
     the mean density of the artificial viscosity is taken as 1/rho_bar = (1/rho_i + 1/rho_j)/2.
     ``work`` is an (N, 10) scratch array for the packed neighbour data."""
     _pack_momentum(x, v_visc, irho, p, m, kind, slip, work)
-    _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a)
+    _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a, float(grad_scale))
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
-                        alpha, nu, c0, slip, force):
+                        alpha, nu, c0, slip, force, grad_scale):
     """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair
-    terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum)."""
+    terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum);
+    ``grad_scale`` must be the one given to the momentum pass."""
     n = x.shape[0]
-    sig = kernel_sigma(kern, dim, h) / (h * h)
+    sig = grad_scale * kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     ahc = alpha * h * c0

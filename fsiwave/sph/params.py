@@ -63,7 +63,9 @@ class SPHParams:
     particles must stay in; periodic: per-axis flags (x and z only); slip: wall condition;
     threads: numba thread count (None = numba's default); neighbour_skin: Verlet-list skin as
     a fraction of the kernel support (lists are rebuilt when a particle moved half of it);
-    max_mach: the setup check demands c0 >= max(sqrt(g H), |v|max) / max_mach.
+    max_mach: the setup check demands c0 >= max(sqrt(g H), |v|max) / max_mach; gradient_correction:
+    divide the kernel gradient by its first moment on the initial lattice (see :attr:`lattice_gradient_moment`),
+    which removes the lattice part of the pressure-gradient error at small h_factor (off by default).
     """
 
     dim: int = 2
@@ -86,6 +88,7 @@ class SPHParams:
     threads: int | None = None
     neighbour_skin: float = 0.15
     max_mach: float = 0.1
+    gradient_correction: bool = False
 
     def __post_init__(self):
         if self.dim not in (2, 3):
@@ -149,6 +152,24 @@ class SPHParams:
     def wall_layers(self) -> int:
         """Number of wall-particle layers that cover the kernel support of a fluid particle next to a wall."""
         return int(math.ceil(self.support / self.dx - 1e-9))
+
+    @property
+    def lattice_gradient_moment(self) -> float:
+        """M = sum_j V_j (x_j - x_i) dW_ij/dx_i over a square (cubic) lattice of spacing dx (dimensionless);
+        1 for an exact gradient, 0.974 for Wendland C2 at h = 1.3 dx in 2D."""
+        from .kernels import kernel_f, kernel_sigma
+
+        h = self.smoothing_length
+        n = int(math.ceil(2.0 * self.h_factor)) + 1
+        r = np.arange(-n, n + 1, dtype=float) * self.dx
+        grids = np.meshgrid(*([r] * self.dim), indexing="ij")
+        pts = np.stack([g.ravel() for g in grids], axis=1)
+        dist = np.linalg.norm(pts, axis=1)
+        code = KERNEL_CODES[self.kernel]
+        sig = kernel_sigma(code, self.dim, h) / (h * h)
+        f = np.array([sig * kernel_f(d / h, code) if d > 0 else 0.0 for d in dist])
+        # grad_i W(r_i - r_j) with r_i = 0 is f * (0 - x_j)
+        return float(np.sum(self.dx**self.dim * pts[:, 0] * f * (-pts[:, 0])))
 
     @property
     def g_magnitude(self) -> float:

@@ -72,6 +72,7 @@ class Solver:
         self.grid = Grid(params.domain_min, params.domain_max, params.periodic, params.cutoff, dim)
         self.nbl = NeighbourLists(self.grid, n)
         self._skin = params.cutoff - params.support
+        self._gscale = 1.0 / params.lattice_gradient_moment if params.gradient_correction else 1.0
         self._group_pub = []
         for k, grp in enumerate(self.driven):
             idx = np.asarray(grp.indices, dtype=np.int64).ravel()
@@ -237,10 +238,12 @@ class Solver:
         eq.wall_pass(self.x, self.v, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
                      kern, self.dim, self._gravity, slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc, self.irho)
         eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
-                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a, self.work)
+                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a, self.work,
+                         self._gscale)
         if self._group_pub or np.any(self.kind >= MOVING):
             eq.boundary_force_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start,
-                                   nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, self.force)
+                                   nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, self.force,
+                                   self._gscale)
 
     def _wall_power(self):
         """Power (W, per metre in 2D) the MOVING/BODY particles deliver to the fluid."""
@@ -305,7 +308,7 @@ class Solver:
         nb = self.nbl
         eq.continuity_pass(self.x, self.v, self.rho, self.irho, self.rho_t, self.m, self.kind, nb.nb_start, nb.nb_list,
                            g.period, dt, prm.smoothing_length, kern, dim, prm.delta, prm.c0, eos, prm.rho0,
-                           prm.gamma, self.rho_new, self.p, self.drho, self.work)
+                           prm.gamma, self.rho_new, self.p, self.drho, self.work, self._gscale)
         self.rho, self.rho_new = self.rho_new, self.rho
         self._rates()
         power = self._wall_power()
