@@ -237,3 +237,23 @@ def test_counting_sort_and_lists_cover_all_pairs():
         lst = set(nbl.nb_list[nbl.nb_start[i]:nbl.nb_start[i + 1]].tolist())
         want = set(np.flatnonzero(mask[i] & ((kind == FLUID) | (kind[i] == FLUID))).tolist())
         assert lst == want, i
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("kernel, kern", [("wendland", WENDLAND), ("cubic", CUBIC)])
+def test_lattice_gradient_moment_matches_reference_sum(dim, kernel, kern):
+    from fsiwave.sph import SPHParams
+
+    dx = 0.02
+    for hf in (1.3, 1.5, 2.0):
+        kw = {} if dim == 2 else dict(gravity=(0, -9.81, 0), domain_min=(0, 0, 0), domain_max=(1, 1, 1),
+                                      periodic=(False, False, False))
+        prm = SPHParams(dim=dim, dx=dx, h_factor=hf, kernel=kernel, **kw)
+        X = lattice(dim, n=6) * dx
+        r = np.linalg.norm(X, axis=1)
+        inside = (r > 0) & (r < 2 * hf * dx)
+        dwdx_i = np.zeros(len(X))  # d/dx_i W(|r_i - r_j|) at r_i = 0, r_j = X
+        dwdx_i[inside] = dwdr_ref(r[inside], hf * dx, kern, dim) * (-X[inside, 0]) / r[inside]
+        ref = float(np.sum(dx**dim * X[:, 0] * dwdx_i))
+        assert prm.lattice_gradient_moment == pytest.approx(ref, rel=1e-5)
+    assert SPHParams(dim=2, dx=dx, h_factor=1.3).lattice_gradient_moment == pytest.approx(0.974, abs=1e-3)
