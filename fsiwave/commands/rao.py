@@ -40,7 +40,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["add_arguments", "run", "run_rao_point", "point_config", "reference_points", "RELAXATION_RATE"]
+__all__ = ["add_arguments", "run", "run_rao_point", "analyse_point", "point_config", "reference_points",
+           "write_outputs", "RELAXATION_RATE"]
 
 RELAXATION_RATE = 3.0
 """Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
@@ -137,18 +138,17 @@ def _separation_probes(x_b, half_body, k_r, depth):
     return left + right
 
 
-def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True) -> dict:
+def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True, records_dir=None) -> dict:
     """Run one RAO point (body-free run, then the run with the body) and return its results.
 
     ``point``: a :class:`fsiwave.sweep.SweepPoint`; ``config_text``: the sweep's TOML scene;
-    ``overrides``: ``--set`` strings; ``relaxation``: the pedal tank's relaxation zone. Returns the
+    ``overrides``: ``--set`` strings; ``relaxation``: the pedal tank's relaxation zone; ``records_dir``:
+    folder for ``<point.key>.npz`` with the records (re-analysable by :func:`analyse_point`). Returns the
     :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
-    (measured/target − 1), ``returned_fraction`` (pedal, -), ``steady``, ``tank_length``, ``body_x`` (m),
+    (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
+    ``tank_length``, ``body_x`` (m),
     ``wall_seconds_free`` (s) and ``particles_free``/``steps_free`` of the body-free run.
     """
-    from fsiwave.analysis.harmonics import fit_harmonic
-    from fsiwave.analysis.rao import incident_from_probe, motion_rao_from_columns
-    from fsiwave.analysis.reflection import separate_amplitudes
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import add_pedal_relaxation, attach_body, scene_body, start_with_pedal_wave
     from fsiwave.scenes.config import BodyConfig, load_config
@@ -203,29 +203,68 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     wall = wallclock.perf_counter() - start
     record = scene_body(scene).recorder.arrays()
 
-    k_incident = k if point.method == "pedal" else None
-    incident, incident_fit = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G,
-                                                 t_start=t0, t_end=t1, k=k_incident)
-    # The recorder samples every (variable) time step: resample on the probes' uniform clock.
     t_body, motion = record["time"], record["motion"]
+    # The recorder samples every (variable) time step: resample on the probes' uniform clock.
     grid = result.time[(result.time >= t_body[0]) & (result.time <= t_body[-1])]
     resampled = np.stack([np.interp(grid, t_body, motion[:, j]) for j in range(motion.shape[1])], axis=1)
-    rao = motion_rao_from_columns(grid, resampled, omega, incident, h, g=G, t_start=t0, t_end=t1, k=k_incident)
-    row = rao.to_point(point.method, particles=result.particles, steps=result.steps, wall_seconds=wall,
-                       extra_residual=float(incident_fit.residual)).as_row()
-    target = float(free_scene.theory_amplitude)
-    extra = {"incident_target": target, "incident_error": abs(incident) / target - 1.0,
-             "incident_theory": float(scene.theory_amplitude), "steady": bool(rao.steady and incident_fit.steady),
-             "tank_length": length, "body_x": x_b, "window_start": t0, "window_end": t1,
-             "particles_free": int(free.particles), "steps_free": int(free.steps), "wall_seconds_free": wall_free,
-             "returned_fraction": math.nan, "relaxation_half_width": zone}
-    if point.method == "pedal":
+    records = {"free_time": free.time, "free_eta": free.eta, "body_time": result.time, "body_eta": result.eta,
+               "motion_time": grid, "motion": resampled, "probes_x": np.asarray(probes)}
+    figures = {"method": point.method, "omega": omega, "k": k, "depth": h, "body_x": x_b, "window_start": t0,
+               "window_end": t1, "k_radiated": k_r, "incident_target": float(free_scene.theory_amplitude),
+               "particles": int(result.particles), "steps": int(result.steps), "wall_seconds": wall,
+               "particles_free": int(free.particles), "steps_free": int(free.steps), "wall_seconds_free": wall_free,
+               "tank_length": length, "relaxation_half_width": zone}
+    if records_dir is not None:
+        path = Path(records_dir) / f"{point.key}.npz"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.stem}.tmp.npz")
+        np.savez_compressed(tmp, **records, **{f"fig_{name}": value for name, value in figures.items()})
+        tmp.replace(path)
+    return analyse_point(records, figures)
+
+
+def analyse_point(records: dict, figures: dict) -> dict:
+    """The result row of one point from its stored records (see :func:`run_rao_point`).
+
+    ``records``: free_time, free_eta (n_t, n_p) (body-free run; probe 0 at the body centre, then the
+    separation probes), body_time, body_eta, motion_time, motion (n, 6) on the probes' clock, probes_x
+    (m); ``figures``: method, omega (rad/s), k (rad/m), depth (m), body_x (m), window_start/end (s),
+    k_radiated (rad/m), incident_target (m), the run sizes and times. Heave and pitch are fitted at ω
+    after removing their mean and a linear drift over the window (a floating body settles slowly onto
+    the SPH equilibrium), the incident wave at the body centre from the body-free run.
+    """
+    from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.analysis.rao import incident_from_probe, motion_rao_from_columns
+    from fsiwave.analysis.reflection import separate_amplitudes
+
+    f = figures
+    method, omega, k, h, x_b = f["method"], float(f["omega"]), float(f["k"]), float(f["depth"]), float(f["body_x"])
+    t0, t1 = float(f["window_start"]), float(f["window_end"])
+    k_incident = k if method == "pedal" else None
+    incident, incident_fit = incident_from_probe(records["free_time"], records["free_eta"][:, 0], x_b, x_b, omega,
+                                                 h, g=G, t_start=t0, t_end=t1, k=k_incident)
+    grid, motion = records["motion_time"], np.array(records["motion"], dtype=float)
+    for j in (1, 4):  # heave (y of G) and pitch
+        trend = fit_harmonic(grid, motion[:, j], omega, t_start=t0, t_end=t1, drift=True)
+        motion[:, j] -= trend.mean + trend.drift * (grid - trend.t_reference)
+    rao = motion_rao_from_columns(grid, motion, omega, incident, h, g=G, t_start=t0, t_end=t1, k=k_incident)
+    row = rao.to_point(method, particles=int(f["particles"]), steps=int(f["steps"]),
+                       wall_seconds=float(f["wall_seconds"]), extra_residual=float(incident_fit.residual)).as_row()
+    target = float(f["incident_target"])
+    extra = {"incident_target": target, "incident_error": float(abs(incident) / target - 1.0),
+             "steady": bool(rao.steady and incident_fit.steady), "tank_length": float(f["tank_length"]),
+             "body_x": x_b, "window_start": t0, "window_end": t1, "particles_free": int(f["particles_free"]),
+             "steps_free": int(f["steps_free"]), "wall_seconds_free": float(f["wall_seconds_free"]),
+             "returned_fraction": math.nan, "radiated_amplitude": math.nan,
+             "relaxation_half_width": float(f["relaxation_half_width"])}
+    if method == "pedal":
         # Disturbance of the body = body run - body-free run at the same probes; separate it on each side.
-        n = min(result.time.size, free.time.size)
-        dist = result.eta[:n, 1:] - free.eta[:n, 1:]
-        fit = fit_harmonic(result.time[:n], dist, omega, t_start=t0, t_end=t1)
+        n = min(records["body_time"].size, records["free_time"].size)
+        dist = records["body_eta"][:n, 1:] - records["free_eta"][:n, 1:]
+        fit = fit_harmonic(records["body_time"][:n], dist, omega, t_start=t0, t_end=t1)
         amps = np.asarray(fit.complex_amplitude)
-        xs = np.asarray(probes[1:])
+        xs = np.asarray(records["probes_x"][1:], dtype=float)
+        k_r = float(f["k_radiated"])
         left = separate_amplitudes(xs[:2], amps[:2], k_r, x_reference=xs[1])
         right = separate_amplitudes(xs[2:], amps[2:], k_r, x_reference=xs[2])
         # left side: right-going = came back round the tank; left-going = leaving the body (and vice versa)
@@ -323,7 +362,7 @@ def run(args) -> int:
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     results = run_sweep(points, run_rao_point, out_dir, runner_args=(text, tuple(args.overrides),
-                                                                     not args.no_relaxation),
+                                                                     not args.no_relaxation, out_dir / "records"),
                         workers=workers, scheduler=args.scheduler, progress=not args.quiet)
     rows = [results[p.key] for p in points]
     reference = []

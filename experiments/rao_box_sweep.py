@@ -1,0 +1,149 @@
+"""2D box barge heave/pitch RAO sweep in pedal and paddle tanks against the 2D linear potential-flow reference.
+
+Box 0.3 m long (x), 0.16 m high, draft 0.08 m, G 0.05 m above the keel, heave and pitch free, water
+0.3 m deep, dx = 0.02 m (hull 15 x 4 spacings), steepness H/λ = 0.015 (ka = 0.047), scene
+``experiments/rao_box.toml``. Pedal points: λ/L = 2, 3, 4, 5, 6 (``fsiwave rao`` into
+``results/rao_box``); paddle points (piston, damping beach) at λ = 0.9 and 1.2 m (``results/rao_box_paddle``;
+fewer, the tank being 4-5 wavelengths long). Sweeps already computed are only collected (each point is
+stored as it finishes). Reference: ``fsiwave.theory.bem2d.section_rao`` at each point's ω — deep-water
+incident wave (the pedal design) for pedal points, the finite-depth Airy wave for paddle points, both
+in open water (radiation boundaries), the body's own waves in finite depth.
+
+Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV columns),
+``results/rao_box.png`` (RAO against λ/L) and ``results/rao_box_table.md`` (accuracy and cost per point:
+particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
+phase differences, incident amplitude against target, the pedal tank's returned fraction).
+Run: ``cd experiments && python rao_box_sweep.py [--run]`` (``--run`` computes missing points, with
+2 local workers; without it only the stored points are collected).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+HULL = HERE / "hulls_rao" / "box_030.stl"
+SWEEPS = {"pedal": (RESULTS / "rao_box", []), "paddle": (RESULTS / "rao_box_paddle", ["sweep.wavelengths=[0.9, 1.2]"])}
+BODY_LENGTH = 0.3
+
+
+def ensure_hull():
+    """Write the box STL (0.3 x 0.16 m profile, 0.12 m across) if it is missing."""
+    if not HULL.exists():
+        from fsiwave.bodies.hullforms import box_mesh
+
+        HULL.parent.mkdir(parents=True, exist_ok=True)
+        box_mesh(0.3, 0.12, 0.16).export(HULL)
+
+
+def run_sweeps():
+    from fsiwave.cli import main
+
+    for method, (out, overrides) in SWEEPS.items():
+        args = ["rao", "--config", str(HERE / "rao_box.toml"), "--out", str(out), "--method", method,
+                "--workers", "2", "--quiet"]
+        for o in overrides:
+            args += ["--set", o]
+        code = main(args)
+        if code != 0:
+            raise SystemExit(code)
+
+
+def collect():
+    rows = []
+    for method, (out, _) in SWEEPS.items():
+        for path in sorted((out / "points").glob("*.json")):
+            rows.append(json.loads(path.read_text())["result"])
+    return rows
+
+
+def wrap(deg):
+    return (deg + 180.0) % 360.0 - 180.0
+
+
+def main():
+    import os
+
+    os.chdir(HERE)
+    ensure_hull()
+    if "--run" in sys.argv:
+        run_sweeps()
+    rows = collect()
+    if not rows:
+        raise SystemExit("no RAO points stored yet: run with --run")
+    from fsiwave.analysis.rao import CSV_COLUMNS, RAOPoint, write_rao_csv
+    from fsiwave.analysis.rao_plots import plot_rao
+    from fsiwave.commands.rao import reference_points
+
+    mass = 1000.0 * 0.3 * 0.08
+    inputs = {"polygon": np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]]), "mass": mass,
+              "cog": np.array([0.0, -0.03]),
+              "inertia_pitch": mass * (0.3 ** 2 + 0.16 ** 2) / 12 + mass * 0.03 ** 2, "dofs": ("heave", "pitch")}
+    reference, table = [], []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for method, incident, name in (("pedal", "deep", "bem2d-pedal"), ("paddle", "airy", "bem2d")):
+            omegas = sorted(r["omega"] for r in rows if r["method"] == method)
+            if not omegas:
+                continue
+            dense = np.geomspace(min(omegas) * 0.85, max(omegas) * 1.15, 30)
+            reference += reference_points(inputs, dense, 0.3, incident, name)
+            at = reference_points(inputs, omegas, 0.3, incident, name)
+            for r in sorted((r for r in rows if r["method"] == method), key=lambda r: r["omega"]):
+                ref = min(at, key=lambda p: abs(p.omega - r["omega"]))
+                particle_steps = r["particles"] * r["steps"] + r["particles_free"] * r["steps_free"]
+                table.append({
+                    "method": method, "lambda_over_L": r["wavelength"] / BODY_LENGTH, "period_s": r["period"],
+                    "heave": r["heave_amplitude"], "heave_ref": ref.heave_amplitude,
+                    "heave_err_pct": 100 * (r["heave_amplitude"] / ref.heave_amplitude - 1),
+                    "heave_dphase_deg": wrap(r["heave_phase"] - ref.heave_phase),
+                    "pitch": r["pitch_amplitude"], "pitch_ref": ref.pitch_amplitude,
+                    "pitch_err_pct": 100 * (r["pitch_amplitude"] / ref.pitch_amplitude - 1),
+                    "pitch_dphase_deg": wrap(r["pitch_phase"] - ref.pitch_phase),
+                    "incident_mm": 1e3 * r["incident_amplitude"], "incident_err_pct": 100 * r["incident_error"],
+                    "returned_pct": 100 * r["returned_fraction"], "fit_residual": r["fit_residual"],
+                    "steady": r["steady"], "particles": r["particles"],
+                    "particle_steps": particle_steps, "wall_s": r["wall_seconds"] + r["wall_seconds_free"],
+                })
+    points = [RAOPoint(**{c: r[c] for c in CSV_COLUMNS}) for r in rows] + reference
+    write_rao_csv(RESULTS / "rao_box.csv", points)
+    plot_rao(points, BODY_LENGTH, path=RESULTS / "rao_box.png", reference_methods=("bem2d", "bem2d-pedal"),
+             title="2D box barge, h = 0.3 m, dx = 0.02 m, ka = 0.047")
+    header = ["method", "λ/L", "T (s)", "heave", "ref", "err %", "Δφ (°)", "pitch", "ref", "err %", "Δφ (°)",
+              "a_inc (mm)", "a_inc vs target %", "returned %", "fit resid.", "steady", "particles",
+              "particle-steps", "wall (s)"]
+    keys = ["method", "lambda_over_L", "period_s", "heave", "heave_ref", "heave_err_pct", "heave_dphase_deg",
+            "pitch", "pitch_ref", "pitch_err_pct", "pitch_dphase_deg", "incident_mm", "incident_err_pct",
+            "returned_pct", "fit_residual", "steady", "particles", "particle_steps", "wall_s"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for t in table:
+        cells = []
+        for k in keys:
+            v = t[k]
+            if isinstance(v, bool) or isinstance(v, str):
+                cells.append(str(v))
+            elif k in ("particles",):
+                cells.append(f"{v:d}")
+            elif k == "particle_steps":
+                cells.append(f"{v:.3g}")
+            elif k == "wall_s":
+                cells.append(f"{v:.0f}")
+            elif isinstance(v, float) and math.isnan(v):
+                cells.append("–")
+            else:
+                cells.append(f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    text = "\n".join(lines) + "\n"
+    (RESULTS / "rao_box_table.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
