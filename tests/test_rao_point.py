@@ -201,3 +201,46 @@ def test_rao_command_bad_input_exits_2_naming_the_key(tmp_path, capsys):
     assert main(["rao", "--config", str(no_sweep), "--out", str(tmp_path / "o")]) == 2
     assert "sweep.periods" in capsys.readouterr().err
     assert not (tmp_path / "o" / "rao.csv").exists()
+
+
+def _fake_point(point, config_text, overrides=(), relaxation=True, records_dir=None):
+    """Stand-in for a tank run: a row with every column, from the point's request alone."""
+    lam = point.wavelength
+    omega = math.sqrt(9.81 * 2 * math.pi / lam)
+    return {"omega": omega, "period": 2 * math.pi / omega, "wavelength": lam, "method": point.method,
+            "incident_amplitude": 0.007, "heave_amplitude": 1.0, "heave_phase": 5.0, "pitch_amplitude": 0.5,
+            "pitch_phase": 80.0, "fit_residual": 0.01, "particles": 10, "steps": 20, "wall_seconds": 1.0,
+            "incident_error": 0.01, "returned_fraction": 0.1}
+
+
+def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monkeypatch):
+    import h5py
+
+    import fsiwave.commands.rao as rao_command
+    from fsiwave.analysis.rao import CSV_COLUMNS, read_rao_csv
+    from fsiwave.cli import main
+
+    calls = []
+
+    def counting(point, *args, **kwargs):
+        calls.append(point.key)
+        return _fake_point(point, *args, **kwargs)
+
+    monkeypatch.setattr(rao_command, "run_rao_point", counting)
+    scene = tmp_path / "box.toml"
+    scene.write_text(REDUCED.replace("wavelengths = [1.8]", "wavelengths = [0.9, 1.8]"))
+    out = tmp_path / "out"
+    assert main(["rao", "--config", str(scene), "--out", str(out), "--quiet", "--workers", "1"]) == 0
+    assert len(calls) == 2
+    header = (out / "rao.csv").read_text().splitlines()[0].split(",")
+    assert tuple(header) == CSV_COLUMNS
+    points = read_rao_csv(out / "rao.csv")
+    assert [p.method for p in points[:2]] == ["pedal", "pedal"]
+    reference = [p for p in points if p.method == "bem2d-pedal"]
+    assert len(reference) >= 2 and all(p.heave_amplitude > 0 for p in reference)
+    with h5py.File(out / "rao.h5") as f:
+        assert tuple(f.attrs["columns"].split(",")) == CSV_COLUMNS
+        assert f["rao/omega"].shape == (len(points),)
+    assert (out / "rao.png").stat().st_size > 0
+    assert main(["rao", "--config", str(scene), "--out", str(out), "--quiet"]) == 0
+    assert len(calls) == 2  # the rerun finds both points stored
