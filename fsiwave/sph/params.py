@@ -23,10 +23,10 @@ SLIP_CODES = {"no-slip": 0, "free-slip": 1}
 def sound_speed(depth: float, u_max: float = 0.0, g: float = 9.81, mach: float = 0.1) -> float:
     """Numerical speed of sound c0 (m/s) for a weakly-compressible scene.
 
-    c0 = max(sqrt(g depth), u_max) / mach, i.e. at least ten times the long-wave
-    speed of a column of ``depth`` (m) and ten times the largest expected flow speed
-    ``u_max`` (m/s) at the default Mach number 0.1, which keeps density variations
-    near 1 % (Monaghan 1994). ``g`` is the gravity magnitude (m/s^2).
+    c0 = max(10 sqrt(g depth), u_max / mach): ten times the long-wave speed of a column of
+    ``depth`` (m), and the largest expected flow speed ``u_max`` (m/s) divided by the Mach
+    number ``mach`` (0.1: density variations near 1 %, Monaghan 1994). ``g`` is the gravity
+    magnitude (m/s^2).
     """
     if not depth > 0.0:
         raise ValueError(f"depth: must be positive, got {depth}")
@@ -36,7 +36,7 @@ def sound_speed(depth: float, u_max: float = 0.0, g: float = 9.81, mach: float =
         raise ValueError(f"mach: must be in (0, 1], got {mach}")
     if not g > 0.0:
         raise ValueError(f"g: must be positive, got {g}")
-    return max(math.sqrt(g * depth), u_max) / mach
+    return max(10.0 * math.sqrt(g * depth), u_max / mach)
 
 
 def _tuple(name, value, dim, kind=float):
