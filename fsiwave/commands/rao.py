@@ -234,7 +234,7 @@ def analyse_point(records: dict, figures: dict) -> dict:
     the SPH equilibrium), the incident wave at the body centre from the body-free run.
     """
     from fsiwave.analysis.harmonics import fit_harmonic
-    from fsiwave.analysis.rao import incident_from_probe, motion_rao_from_columns
+    from fsiwave.analysis.rao import incident_from_probe, motion_rao
     from fsiwave.analysis.reflection import separate_amplitudes
 
     f = figures
@@ -247,7 +247,10 @@ def analyse_point(records: dict, figures: dict) -> dict:
     for j in (1, 4):  # heave (y of G) and pitch
         trend = fit_harmonic(grid, motion[:, j], omega, t_start=t0, t_end=t1, drift=True)
         motion[:, j] -= trend.mean + trend.drift * (grid - trend.t_reference)
-    rao = motion_rao_from_columns(grid, motion, omega, incident, h, g=G, t_start=t0, t_end=t1, k=k_incident)
+    # A held surge (constant x) has no harmonic to fit: leave it out rather than report its 0/0 residual.
+    surge = motion[:, 0] if np.ptp(motion[:, 0]) > 1e-12 else None
+    rao = motion_rao(grid, motion[:, 1], motion[:, 4], omega, incident, h, surge=surge, g=G, t_start=t0, t_end=t1,
+                     k=k_incident)
     row = rao.to_point(method, particles=int(f["particles"]), steps=int(f["steps"]),
                        wall_seconds=float(f["wall_seconds"]), extra_residual=float(incident_fit.residual)).as_row()
     target = float(f["incident_target"])
