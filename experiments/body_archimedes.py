@@ -27,7 +27,7 @@ def main(t_end=2.0, breadth=0.2, height=0.1, centre_depth=0.2, length=2.0, depth
     particles, params, body = submerged_tank(poly, centre=(length / 2, -centre_depth), dx=dx, length=length,
                                              depth=depth)
     solver = None
-    body.recorder = BodyRecorder(every=25, pressure_source=lambda: solver.particles.pressure[body.indices])
+    body.recorder = BodyRecorder(every=25, pressure_source=lambda: None if solver is None else solver.particles.pressure[body.indices])
     start = time.time()
     solver = Solver(particles, params, driven=[body])
     solver.advance(t_end)
@@ -43,12 +43,19 @@ def main(t_end=2.0, breadth=0.2, height=0.1, centre_depth=0.2, length=2.0, depth
               "pairwise_Fy_mean_over_rhogV": float(np.mean(fy) / buoyancy),
               "pairwise_Fy_std_over_rhogV": float(np.std(fy) / buoyancy),
               "pressure_Fy_mean_over_rhogV": float(np.nanmean(py) / buoyancy),
-              "pairwise_Fx_mean_over_rhogV": float(np.mean(data["fluid_force"][late, 0]) / buoyancy)}
+              "pairwise_Fx_mean_over_rhogV": float(np.mean(data["fluid_force"][late, 0]) / buoyancy),
+              "pairwise_Fy_mean_0.2_0.5_over_rhogV": float(np.mean(data["fluid_force"][(t > 0.2) & (t < 0.5), 1])
+                                                          / buoyancy),
+              "pairwise_Fy_mean_after_1s_over_rhogV": float(np.mean(data["fluid_force"][t > 1.0, 1]) / buoyancy),
+              "fluid_kinetic_energy_end": float(solver.energy()["kinetic"]),
+              "Fy_series": [[float(a), float(b)] for a, b in zip(t, data["fluid_force"][:, 1])]}
     OUT.parent.mkdir(exist_ok=True)
     OUT.write_text(json.dumps(result, indent=1))
     print(f"rho g V = {buoyancy:.2f} N/m; pairwise mean Fy / rho g V = {result['pairwise_Fy_mean_over_rhogV']:.4f} "
           f"(std {result['pairwise_Fy_std_over_rhogV']:.4f}); pressure integral {result['pressure_Fy_mean_over_rhogV']:.4f}; "
-          f"mean Fx / rho g V = {result['pairwise_Fx_mean_over_rhogV']:+.4f}; {particles.n} particles, "
+          f"mean Fx / rho g V = {result['pairwise_Fx_mean_over_rhogV']:+.4f}; Fy mean over 0.2-0.5 s "
+          f"{result['pairwise_Fy_mean_0.2_0.5_over_rhogV']:.4f}, after 1 s {result['pairwise_Fy_mean_after_1s_over_rhogV']:.4f}; "
+          f"fluid KE at end {result['fluid_kinetic_energy_end']:.4f} J/m; {particles.n} particles, "
           f"{solver.n_steps} steps, {wall:.0f} s")
     return result
 

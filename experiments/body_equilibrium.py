@@ -2,8 +2,9 @@
 
 Box 0.32 m x 0.2 m (x, y), draft 0.1 m, G at mid-height, heave and pitch free, in a periodic
 tank 2.0 m long and 0.4 m deep, dx = 0.02 m, for 3 s.  Targets: heave drift below 1 % of the
-draft, pitch below 0.2 degrees.  Run with two artificial viscosities (alpha = 0.02 and 0.1);
-writes experiments/results/body_equilibrium.json.  Usage: python experiments/body_equilibrium.py [t_end]
+draft, pitch below 0.2 degrees.  Runs the given artificial viscosities (default 0.02 and 0.1);
+writes experiments/results/body_equilibrium_<alpha>.json.
+Usage: python experiments/body_equilibrium.py [t_end [alpha ...]]
 """
 
 import json
@@ -16,7 +17,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from body_tank import box_polygon, run, still_tank  # noqa: E402
 
-OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_equilibrium.json"
+RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
 
 def case(alpha, t_end, draft=0.1):
@@ -40,10 +41,11 @@ def case(alpha, t_end, draft=0.1):
 
 if __name__ == "__main__":
     t_end = float(sys.argv[1]) if len(sys.argv) > 1 else 3.0
-    results = [case(alpha, t_end) for alpha in (0.02, 0.1)]
-    OUT.parent.mkdir(exist_ok=True)
-    OUT.write_text(json.dumps(results, indent=1))
-    for r in results:
+    alphas = [float(a) for a in sys.argv[2:]] or [0.02, 0.1]
+    for alpha in alphas:
+        r = case(alpha, t_end)
+        RESULTS.mkdir(exist_ok=True)
+        (RESULTS / f"body_equilibrium_{alpha:g}.json").write_text(json.dumps(r, indent=1))
         print(f"alpha={r['alpha']}: max|heave|/draft = {r['max_abs_heave_over_draft']:.4f} (target < 0.01), "
               f"max|pitch| = {r['max_abs_pitch_deg']:.3f} deg (target < 0.2), mean Fy/mg = "
               f"{r['mean_Fy_over_weight']:.4f}, fluid KE at end {r['fluid_kinetic_energy_end']:.4f} J/m, "

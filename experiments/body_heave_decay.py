@@ -6,7 +6,8 @@ natural frequency of ω² (m + A33(ω)) = C33 with the added mass A33 and dampin
 section in the same depth from the 2D Rankine-panel solver fsiwave.theory.bem2d (checked there
 against published rectangle data), and the damped free-decay period from the complex root of
 -ω²(m + A33) - iωB33 + C33 = 0.  Target: SPH period within 5 % of the linear estimate, amplitude
-decaying.  Writes experiments/results/body_heave_decay.json.  Usage: python experiments/body_heave_decay.py [t_end]
+decaying.  Writes experiments/results/body_heave_decay*.json.
+Usage: python experiments/body_heave_decay.py [t_end [alpha [tank_length]]]
 """
 
 import json
@@ -60,6 +61,37 @@ def linear_estimate():
             "added_mass_ratio_d": a33 / mass}
 
 
+def linear_time_domain(offset, t_end, dt=1e-3, omegas=None):
+    """Linear potential-flow free decay from the Cummins equation with bem2d coefficients.
+
+    (m + A∞) ẍ + ∫ K(t - τ) ẋ(τ) dτ + C x = 0, K(t) = (2/π) ∫ B33(ω) cos(ωt) dω, x(0) = ``offset``
+    (m), released from rest; A∞ is A33 at the highest frequency of the grid.  Returns (t, x).
+    """
+    from fsiwave.theory.bem2d import rectangle, section_rao
+
+    poly = rectangle(BEAM, DRAFT)
+    mass = RHO0 * BEAM * DRAFT
+    stiffness = RHO0 * G * BEAM
+    inertia = mass * (BEAM ** 2 + HEIGHT ** 2) / 12
+    omegas = np.concatenate([np.linspace(0.3, 12.0, 40), np.linspace(12.5, 30.0, 15)]) if omegas is None else omegas
+    r = section_rao(poly, omegas, DEPTH, mass, (0.0, 0.0), inertia)
+    a33 = r.added_mass[:, 1, 1]
+    b33 = r.damping[:, 1, 1]
+    a_inf = float(a33[-1])
+    times = np.arange(0.0, t_end + dt, dt)
+    kernel = (2 / np.pi) * np.trapezoid(b33[None, :] * np.cos(np.outer(times, omegas)), omegas, axis=1)
+    x = np.zeros_like(times)
+    v = np.zeros_like(times)
+    x[0] = offset
+    total = mass + a_inf
+    for n in range(len(times) - 1):
+        memory = np.trapezoid(kernel[:n + 1][::-1] * v[:n + 1], dx=dt) if n else 0.0
+        acc = (-stiffness * x[n] - memory) / total
+        v[n + 1] = v[n] + dt * acc
+        x[n + 1] = x[n] + dt * v[n + 1]
+    return times, x, a_inf / mass
+
+
 def measured_period(t, y):
     """Mean period (s) from successive zero crossings (both directions) of y(t), and the crossing times."""
     s = np.sign(y)
@@ -68,11 +100,12 @@ def measured_period(t, y):
     return 2.0 * np.mean(np.diff(times)), times
 
 
-def main(t_end=2.5, dx=0.02, length=3.0):
+def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02):
     ref = linear_estimate()
     offset = -0.2 * DRAFT
     particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=dx, length=length, depth=DEPTH, draft=DRAFT,
-                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=offset)
+                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=offset,
+                                         alpha=alpha)
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=5)
     wall = time.time() - start
@@ -81,7 +114,14 @@ def main(t_end=2.5, dx=0.02, length=3.0):
     first_periods = crossings[:5]
     period_early = 2.0 * np.mean(np.diff(first_periods)) if len(first_periods) >= 3 else float("nan")
     peaks = [float(np.max(np.abs(y[(t >= a) & (t < b)]))) for a, b in zip(crossings[:-1], crossings[1:])]
-    result = {"reference": ref, "t_end": t_end, "dx": dx, "tank_length": length, "particles": int(particles.n),
+    t_lin, x_lin, a_inf_ratio = linear_time_domain(offset, t_end)
+    lin_period, lin_crossings = measured_period(t_lin, x_lin)
+    lin_peaks = [float(np.max(np.abs(x_lin[(t_lin >= a) & (t_lin < b)])))
+                 for a, b in zip(lin_crossings[:-1], lin_crossings[1:])]
+    ref["cummins_crossings"] = lin_crossings.tolist()
+    ref["cummins_half_cycle_peaks"] = lin_peaks
+    ref["added_mass_inf_ratio"] = a_inf_ratio
+    result = {"reference": ref, "t_end": t_end, "alpha": alpha, "dx": dx, "tank_length": length, "particles": int(particles.n),
               "steps": int(solver.n_steps), "wall_seconds": wall, "initial_offset": offset,
               "period_sph_all_crossings": float(period), "period_sph_first_two": float(period_early),
               "crossings": crossings.tolist(), "half_cycle_peaks": peaks,
@@ -89,14 +129,17 @@ def main(t_end=2.5, dx=0.02, length=3.0):
               "error_vs_undamped": float(period_early / ref["period_n"] - 1),
               "heave_series": [[float(a), float(b)] for a, b in zip(t[::4], y[::4])]}
     OUT.parent.mkdir(exist_ok=True)
-    OUT.write_text(json.dumps(result, indent=1))
+    out = OUT if alpha == 0.02 and length == 3.0 else OUT.with_name(f"body_heave_decay_a{alpha:g}_L{length:g}.json")
+    out.write_text(json.dumps(result, indent=1))
     print(f"linear: T_n = {ref['period_n']:.4f} s (A33/m = {ref['added_mass_ratio_n']:.3f}), damped T_d = "
           f"{ref['period_d']:.4f} s (zeta = {ref['zeta']:.3f})")
     print(f"SPH: period (first two cycles) {period_early:.4f} s -> {100 * result['error_vs_damped']:+.2f} % vs T_d, "
           f"{100 * result['error_vs_undamped']:+.2f} % vs T_n; half-cycle peaks {np.round(peaks, 5).tolist()}")
+    print(f"linear time domain (Cummins): zero crossings {np.round(lin_crossings[:4], 3).tolist()} s, half-cycle peaks "
+          f"{np.round(lin_peaks[:3], 5).tolist()} m; SPH crossings {np.round(crossings[:4], 3).tolist()} s")
     print(f"{particles.n} particles, {solver.n_steps} steps, {wall:.0f} s")
     return result
 
 
 if __name__ == "__main__":
-    main(*(float(a) for a in sys.argv[1:2]))
+    main(*(float(a) for a in sys.argv[1:4]))

@@ -26,13 +26,13 @@ def box_polygon(breadth: float, height: float) -> np.ndarray:
 
 def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | None = None, alpha: float = 0.02,
                delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None,
-               heave_offset: float = 0.0, **body_kwargs):
+               heave_offset: float = 0.0, pitch_offset: float = 0.0, slip: str = "no-slip", **body_kwargs):
     """Particles, solver parameters and the body of a periodic still-water tank (SI units).
 
     ``mesh`` and ``body_kwargs`` go to ``body_from_config`` (dim = 2); the body is placed at
     ``x_body`` (default mid-tank) at its equilibrium; fluid particles inside the hull (clearance
     dx/4 from its surface) are removed.  ``heave_offset`` (m) releases the body that far above
-    (negative: below) its equilibrium.  Returns (particles, params, body).
+    (negative: below) its equilibrium and ``pitch_offset`` (rad) turns it about G.  Returns (particles, params, body).
     """
     x_body = length / 2 if x_body is None else x_body
     c0 = sound_speed(depth, 0.0, G)
@@ -42,6 +42,10 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     body = body_from_config(mesh, x=x_body, dofs=dofs, dim=2, dx=dx, rho0=RHO0, g=G, n_layers=layers,
                             tank=((0.0, -depth + dx), (length, headroom)), **body_kwargs)
     body.x = body.x + np.array([0.0, heave_offset, 0.0])
+    if pitch_offset:
+        from fsiwave.bodies.frames import quaternion_from_rotation_vector, quaternion_multiply
+
+        body.q = quaternion_multiply(quaternion_from_rotation_vector([0.0, 0.0, pitch_offset]), body.q)
     fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
     keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
     fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
@@ -53,7 +57,7 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     body.place_indices(fluid.n + bottom.n)
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
                        domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
-                       periodic=(True, False), threads=threads)
+                       periodic=(True, False), threads=threads, slip=slip)
     return particles, params, body
 
 

@@ -3,6 +3,10 @@
 References: a body released at its equilibrium stays there (hydrostatic balance);
 a fixed submerged body feels the time-averaged vertical force ρ g V (Archimedes);
 the solver's call order drives the body's kick-drift-kick consistently.
+
+The runs are short (0.5-0.6 s): in longer still-water runs the fluid lattice rearranges at
+about 0.6-0.8 s (fluid kinetic energy jumps from ~0.002 to ~0.2 J/m, also without a body),
+after which a free box lists by 1-2 degrees; see docs/bodies.md for the long-run numbers.
 """
 
 import pathlib

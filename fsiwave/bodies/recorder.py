@@ -24,7 +24,7 @@ class BodyRecorder:
     """Collects one row per sample (every ``every``-th call of ``sample``) of a body's state and loads.
 
     ``pressure_source`` (optional callable returning the solver pressure (n,) Pa at the
-    body's particles) enables the pressure-integral columns.
+    body's particles, or None when not available yet) enables the pressure-integral columns.
     """
 
     def __init__(self, every: int = 1, pressure_source=None):
@@ -47,8 +47,9 @@ class BodyRecorder:
         rows["velocity"].append(body.velocity())
         rows["fluid_force"].append(body.fluid_force.copy())
         rows["fluid_moment"].append(_angular_columns(body.fluid_moment))
-        if self.pressure_source is not None:
-            force, moment = body.pressure_integral(self.pressure_source())
+        pressure = self.pressure_source() if self.pressure_source is not None else None
+        if pressure is not None:
+            force, moment = body.pressure_integral(pressure)
             rows["pressure_force"].append(force)
             rows["pressure_moment"].append(_angular_columns(moment))
         else:
