@@ -220,7 +220,7 @@ def test_a_missing_restart_checkpoint_exits_2(tmp_path, capsys):
 @pytest.mark.xfail(strict=True, reason="fsiwave/simulation.py writes the solver checkpoint and its probe history "
                    "with two separate renames and does not check on restart that they belong together: a kill "
                    "between the two renames leaves a history one checkpoint behind, and the restarted run then "
-                   "silently lacks the samples in between")
+                   "lacks the samples in between (this tiny run then stops with an unrelated fit-window error)")
 def test_a_kill_between_checkpoint_and_history_renames_is_detected_or_harmless(tmp_path, monkeypatch):
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.config import load_config
