@@ -63,6 +63,29 @@ def load(args):
     return load_config(text=DEFAULT_TANK_TOML, overrides=overrides)
 
 
+def _check_writable_directory(path: Path, key: str) -> None:
+    """Refuse, before any work, a file whose directory is missing, not a directory, or not writable.
+
+    The test is a real temporary file created and removed in that directory (permission bits alone do
+    not tell, e.g. for a read-only file system or a privileged user), so a run never fails at its end
+    for want of a place to write its results.
+    """
+    import tempfile
+
+    directory = path.parent
+    if not directory.exists():
+        raise ValueError(f"{key}: directory {str(directory)!r} does not exist")
+    if not directory.is_dir():
+        raise ValueError(f"{key}: {str(directory)!r} is not a directory")
+    if path.is_dir():
+        raise ValueError(f"{key}: {str(path)!r} is a directory")
+    try:
+        with tempfile.NamedTemporaryFile(dir=directory, prefix=f".{path.name}.", suffix=".probe"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"{key}: directory {str(directory)!r} is not writable ({exc.strerror or exc})") from None
+
+
 def _quote(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
@@ -74,8 +97,11 @@ def run(args) -> int:
 
     config = load(args)
     out_path = Path(config.output.file)
-    if not out_path.parent.exists():
-        raise ValueError(f"output.file: directory {str(out_path.parent)!r} does not exist")
+    _check_writable_directory(out_path, "output.file")
+    if config.run.checkpoint_every > 0 or config.run.checkpoint_file:
+        from fsiwave.simulation import checkpoint_path
+
+        _check_writable_directory(checkpoint_path(config, out_path), "run.checkpoint_file")
     scene = build_scene(config)
     if not args.quiet:
         print(scene.summary(), file=sys.stderr)

@@ -8,6 +8,7 @@ through the depth; ``--plot FILE.png`` draws the orbits (the kind of the paper's
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -68,6 +69,28 @@ def _validate(args):
     _require(args.points >= 2, f"--points must be at least 2, got {args.points}")
     if args.plot is not None:
         _require(str(args.plot).lower().endswith(".png"), f"--plot must name a .png file, got {args.plot!r}")
+        _require_writable(Path(args.plot))
+    if args.amplitude is not None and finite(args.wavelength) and finite(args.depth):
+        from fsiwave.scenes.config import BREAKING_STEEPNESS
+
+        # a linear design above Miche's breaking limit describes no wave that can exist
+        kh = 2.0 * math.pi / args.wavelength * args.depth
+        steepness, limit = 2.0 * args.amplitude / args.wavelength, BREAKING_STEEPNESS * math.tanh(kh)
+        _require(steepness <= limit, f"--amplitude: wave height 2a/lambda = {steepness:.4g} exceeds the breaking "
+                                     f"limit {BREAKING_STEEPNESS} tanh(kh) = {limit:.4g} at this depth")
+
+
+def _require_writable(path: Path):
+    """Refuse a plot path whose directory is missing or not writable, before any computing."""
+    import tempfile
+
+    directory = path.parent
+    _require(directory.is_dir(), f"--plot: directory {str(directory)!r} does not exist")
+    try:
+        with tempfile.NamedTemporaryFile(dir=directory, prefix=".plot.", suffix=".probe"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"--plot: directory {str(directory)!r} is not writable ({exc.strerror or exc})") from None
 
 
 def run(args) -> int:
