@@ -198,3 +198,61 @@ def test_interrupted_run_restarts_to_the_uninterrupted_result(tmp_path):
     np.testing.assert_allclose(resumed.time, whole.time, rtol=0, atol=1e-12)
     np.testing.assert_allclose(resumed.eta, whole.eta, rtol=0, atol=1e-9)
     assert resumed.steps == whole.steps
+
+
+def test_steady_start_places_the_fluid_on_the_airy_wave_with_its_lagrangian_pressure():
+    """wave.start = "steady", ν = 0, ω̄ = 1, deep enough that the pedal solution is Airy's deep-water wave:
+    particles are displaced by ξ = a e^{ky}(−sin kx, cos kx),
+    move with u = aω e^{ky}(cos kx, sin kx), and keep the hydrostatic pressure of their mean depth (the
+    deep-water paths are isobars: p_dyn = ρ g ξ_y). In finite depth (h/λ = 0.1, Airy as the reference) the
+    Lagrangian pressure differs from −ρ g y by ρ g a (cosh k(y+h)/cosh kh − sinh k(y+h)/sinh kh) cos kx."""
+    from fsiwave.scenes.pedal import steady_wave_particles
+    from fsiwave.sph.eos import density_from_pressure
+    from fsiwave.theory import airy
+
+    rest = _scene("sph.alpha=0", "sph.nu=0", "tank.depth=1.0", "sph.dx=0.05", "output.probes_x=[1.0]")
+    warm = _scene("sph.alpha=0", "sph.nu=0", "tank.depth=1.0", "sph.dx=0.05", "output.probes_x=[1.0]",
+                  "wave.start=steady", "run.periods=2", "output.fit_periods=2")
+    k, a, omega = math.pi, 0.02, math.sqrt(G * math.pi)
+    assert warm.driven[0].ramp.duration == 0.0 and warm.info["start"] == "steady"
+    fluid = rest.particles.kind == FLUID
+    x0, y0 = rest.particles.pos[fluid, 0], rest.particles.pos[fluid, 1]
+    # kh = π: the finite-depth pedal solution is within e^{-2kh} ≈ 0.2 % of the deep-water wave.
+    decay = a * np.exp(k * y0)
+    disp = warm.particles.pos[fluid] - rest.particles.pos[fluid]
+    disp[:, 0] = (disp[:, 0] + 1.0) % 2.0 - 1.0  # periodic wrap
+    np.testing.assert_allclose(disp[:, 0], -decay * np.sin(k * x0), atol=5e-3 * a)
+    np.testing.assert_allclose(disp[:, 1], decay * np.cos(k * x0), atol=5e-3 * a)
+    np.testing.assert_allclose(warm.particles.vel[fluid, 0], omega * decay * np.cos(k * x0), atol=5e-3 * a * omega)
+    np.testing.assert_allclose(warm.particles.vel[fluid, 1], omega * decay * np.sin(k * x0), atol=5e-3 * a * omega)
+    rho_g = 1000.0 * G
+    np.testing.assert_allclose(warm.particles.pressure[fluid], -rho_g * y0, atol=5e-3 * rho_g * a)
+    # Mass is that of the hydrostatic lattice (at the steady start's own c0), one cell of fluid each.
+    hydro = density_from_pressure(-rho_g * y0, "tait", 1000.0, warm.params.c0, 7.0)
+    np.testing.assert_allclose(warm.particles.mass[fluid], hydro * 0.05 ** 2, rtol=1e-12)
+    assert np.all(warm.particles.pos[~fluid] == rest.particles.pos[~fluid])
+
+    h, c0 = 0.1, 20.0
+    shallow = _scene("tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005",
+                     "sph.dx=0.02", "output.probes_x=[0.5]")
+    k = 2 * math.pi
+    p = steady_wave_particles(shallow.particles, airy(h, k, 0.005, g=G), k, 1.0, c0)
+    fluid = shallow.particles.kind == FLUID
+    x0, y0 = shallow.particles.pos[fluid, 0], shallow.particles.pos[fluid, 1]
+    expected = -rho_g * y0 + rho_g * 0.005 * (np.cosh(k * (y0 + h)) / np.cosh(k * h)
+                                              - np.sinh(k * (y0 + h)) / np.sinh(k * h)) * np.cos(k * x0)
+    np.testing.assert_allclose(p.pressure[fluid], expected, rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(p.rho[fluid], density_from_pressure(expected, "tait", 1000.0, c0, 7.0), rtol=1e-12)
+
+
+def test_steady_start_key_is_validated():
+    from fsiwave.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="wave.start"):
+        load_config(overrides=["wave.start=warm"])
+    with pytest.raises(ConfigError, match="wave.start"):
+        load_config(overrides=["tank.kind=paddle", "tank.length=6.0", "wave.start=steady"])
+    # Without a ramp, a fit window may start at t = 0; a rest start still needs it after the ramp.
+    load_config(overrides=["wave.start=steady", "run.periods=3", "output.fit_periods=3"])
+    with pytest.raises(ConfigError, match="output.fit_periods"):
+        load_config(overrides=["run.periods=3", "output.fit_periods=3"])

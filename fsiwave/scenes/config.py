@@ -84,6 +84,9 @@ class WaveConfig:
     ramp_periods: float = _key(3.0, "duration of the smooth start-up ramp of the wavemaker (periods)")
     pedal_diameter: float = _key(0.0, "prescribed circular pedal orbit diameter (m); 0 = designed from the "
                                  "amplitude (else the theory predicts the amplitude)")
+    start: str = _key("rest", "pedal tank start: rest (still water, wavemaker ramped up over ramp_periods) or "
+                      "steady (fluid and bottom already in the steady linear pedal wave, no ramp)",
+                      choices=("rest", "steady"))
 
 
 @dataclass(frozen=True)
@@ -450,7 +453,11 @@ def validate(config: Config) -> Config:
           f"column at x = {out.profile_x:g} m is outside the tank [0, {tank.length:g}]")
     _need(out.probes_x != () or out.profile_x >= 0 or tank.kind != "pedal", "output.probes_x",
           "at least one probe is needed to measure the wave")
-    _need(run.periods - out.fit_periods >= wave.ramp_periods - 1e-9, "output.fit_periods",
+    _need(wave.start == "rest" or tank.kind == "pedal", "wave.start",
+          f"'steady' is only defined for the pedal tank, not tank.kind = {tank.kind!r}")
+    # A steady pedal start has no ramp (the bottom starts on its orbit), so any window is after it.
+    ramp_end = 0.0 if (tank.kind == "pedal" and wave.start == "steady") else wave.ramp_periods
+    _need(run.periods - out.fit_periods >= ramp_end - 1e-9, "output.fit_periods",
           f"the fit window (last {out.fit_periods:g} periods) must start after the ramp "
           f"({wave.ramp_periods:g} periods) within run.periods = {run.periods:g}")
     _need(out.fit_periods >= 1, "output.fit_periods", f"must be >= 1 period, got {out.fit_periods:g}")

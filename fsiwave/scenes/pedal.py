@@ -20,7 +20,7 @@ from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import GRAVITY, Config, ConfigError
 from fsiwave.sph import MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
 
-__all__ = ["build", "drive_frequency", "RHO0"]
+__all__ = ["build", "drive_frequency", "steady_wave_particles", "RHO0"]
 
 RHO0 = 1000.0
 """Reference density of water (kg/m^3)."""
@@ -43,6 +43,45 @@ def _with(block: Particles, group: int, normal=None) -> Particles:
     return block
 
 
+def steady_wave_particles(particles: Particles, response, k: float, length: float, c0: float,
+                          rho0: float = RHO0, g: float = GRAVITY) -> Particles:
+    """A copy of a resting pedal tank's ``particles`` placed inside the steady linear wave at t = 0.
+
+    Every fluid particle, at mean position (x, y) with y clipped to [-h, 0], is displaced by the linear
+    viscous pedal solution ``response`` (:class:`fsiwave.theory.PedalResponse`, wave number ``k`` in rad/m)
+    by Re(ξ e^{ikx}), given the velocity Re((u, v) e^{ikx}) (m/s), and the pressure the linear solution
+    has on the particle, p = −ρ0 g y + Re((p_dyn(y) − ρ0 g ξ_y(y)) e^{ikx}) (Pa; p_dyn = iωρ0φ), with the
+    density of the Tait state (γ = 7, sound speed ``c0`` m/s, reference ``rho0`` kg/m³) at that pressure
+    and the mass kept. In the deep-water Airy limit the pressure correction vanishes (paths are isobars);
+    in finite depth and for forcing off the free-wave frequency it does not. x wraps into [0, ``length``).
+    Together with a bottom already on its orbit (no ramp) no free wave is excited, so the tank is steady
+    from the start up to the discretisation's own adjustment. Walls are left as they are.
+    """
+    from fsiwave.sph import FLUID
+    from fsiwave.sph.eos import density_from_pressure
+
+    fluid = np.flatnonzero(particles.kind == FLUID)
+    h = float(np.asarray(response.h))
+    x0 = particles.pos[fluid, 0]
+    y0 = np.clip(particles.pos[fluid, 1], -h, 0.0)
+    phase = np.exp(1j * k * x0)
+    xi_x, xi_y = (np.asarray(c, dtype=complex) for c in response.displacement(y0))
+    u, v = np.asarray(response.u(y0), dtype=complex), np.asarray(response.v(y0), dtype=complex)
+    p_dyn = np.asarray(response.pressure(y0, rho=rho0), dtype=complex)
+    pos, vel = particles.pos.copy(), particles.vel.copy()
+    rho, pressure = particles.rho.copy(), particles.pressure.copy()
+    pos[fluid, 0] = (x0 + np.real(xi_x * phase)) % length
+    pos[fluid, 1] += np.real(xi_y * phase)
+    vel[fluid, 0] = np.real(u * phase)
+    vel[fluid, 1] = np.real(v * phase)
+    p = np.maximum(-rho0 * g * y0 + np.real((p_dyn - rho0 * g * xi_y) * phase), 0.0)
+    pressure[fluid] = p
+    rho[fluid] = density_from_pressure(p, "tait", rho0, c0, TAIT_GAMMA)
+    import dataclasses
+
+    return dataclasses.replace(particles, pos=pos, vel=vel, rho=rho, pressure=pressure)
+
+
 def build(config: Config) -> Scene:
     """Assemble the pedal tank of a validated config: particles, solver parameters, bottom motion, theory."""
     from fsiwave.theory import PedalDesign, pedal_design, pedal_response, sph_effective_viscosity
@@ -55,7 +94,9 @@ def build(config: Config) -> Scene:
     # c0 must not depend on the design (which depends on ν ∝ c0): size it from the target wave speed.
     omega_guess = drive_frequency(config) or math.sqrt(GRAVITY * k * math.tanh(k * h))
     u_max = 2.0 * wave.amplitude * omega_guess
-    c0 = sph.c0 if sph.c0 > 0 else sound_speed(h, u_max, GRAVITY)
+    # A steady start puts crests and troughs in the initial column that the solver's Mach check measures.
+    column = h + (2.0 * wave.amplitude + dx if wave.start == "steady" else 0.0)
+    c0 = sph.c0 if sph.c0 > 0 else sound_speed(column, u_max, GRAVITY)
     nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
     try:
         design = pedal_design(h, wave.wavelength, wave.amplitude, omega=drive_frequency(config), nu=nu,
@@ -103,9 +144,12 @@ def build(config: Config) -> Scene:
     bottom_indices = np.flatnonzero(particles.kind == MOVING)
 
     plate = wave.wavelength / wave.segments if wave.bottom == "segments" else 0.0
+    steady = wave.start == "steady"
     motion = PedalBottom(indices=bottom_indices, reference_pos=particles.pos[bottom_indices].copy(),
                          x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
-                         ramp=Ramp(wave.ramp_periods * period), plate_length=plate)
+                         ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate)
+    if steady:
+        particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, RHO0, GRAVITY)
 
     orbit = max(abs(x_b), abs(y_b))
     y_min = -h - layers * dx - orbit - support
@@ -135,7 +179,7 @@ def build(config: Config) -> Scene:
         "orbit_x_b_abs": abs(x_b), "orbit_y_b_abs": abs(y_b), "orbit_x_b_phase": math.atan2(x_b.imag, x_b.real),
         "orbit_y_b_phase": math.atan2(y_b.imag, y_b.real), "theory_eta_phase": float(np.angle(design.response.eta)),
         "pedal_diameter": 2 * orbit, "wall_layers": layers, "design_mode": wave.mode,
-        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n),
+        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n), "start": wave.start,
     }
     return Scene(config=config, particles=particles, params=params, driven=(motion,), omega=omega, period=period,
                  t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=target_amplitude,

@@ -1,0 +1,91 @@
+"""Accuracy table of the pedal tank started inside its steady wave: amplitude, probe spread, velocity, cost.
+
+2D pedal tank one wavelength long (λ = 1 m), deep-water design at ω̄ = 1 (orbit from the viscous pedal
+theory at the SPH scheme's own viscosity α h c₀/8), steepness 2a/λ = 0.01, ``wave.start = "steady"``: the
+fluid starts on the linear solution (displacement, velocity, pressure) and the bottom on its orbit without
+a ramp, so the ramp's free wave of the rest start is absent. ``PERIODS`` periods, the amplitude fitted at ω
+over the last ``FIT`` periods at four probes; the same resolutions (particles over the depth h/dx) as the
+rest-start table ``pedal_e_accuracy`` so the two compare case by case. Also: the two-frequency diagnostic
+(forced part at ω and any free wave at the tank's own ω₀, ``forced_and_free``), the vertical-velocity
+amplitude at mid-depth and near the surface against the pedal theory, wall time and particle-steps.
+
+Usage: ``python pedal_accuracy.py --only 0.1`` runs (and caches) one depth; without ``--only`` every case
+is run (or read from the cache) and experiments/results/pedal_accuracy.{csv,md} are written.
+"""
+
+import sys
+
+import numpy as np
+
+from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, velocity_amplitudes, \
+    write_csv
+
+CASES = {0.05: (4, 5, 6), 0.10: (4, 6, 8), 0.15: (6, 9, 12)}
+PERIODS, FIT = 4.0, 3.0
+HEADER = ["h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "particles", "steps", "theory_mm", "measured_mm",
+          "error_pct", "probe_spread_pct", "forced_error_pct", "free_wave_mm", "v_mid_error_pct",
+          "y_surface_m", "v_surface_error_pct", "nu_effective_m2s", "c0_ms", "wall_s", "particle_steps",
+          "particle_steps_per_s"]
+
+
+def case(ratio, n):
+    """Run one steady-start case (h/λ = ratio, h/dx = n) and return its table row."""
+    overrides = tank_overrides(ratio, n, periods=PERIODS, ramp=0.0, fit=FIT) + ["wave.start=steady"]
+    scene, result, wall = run_case(overrides)
+    k, h = 2 * np.pi, ratio
+    theory = result.theory_amplitude
+    forced, free, _ = forced_and_free(result.time, result.eta, result.omega, free_wave_omega(k, h),
+                                      (PERIODS - FIT) * scene.period)
+    _, v, _ = velocity_amplitudes(result, FIT)
+    y = np.asarray(result.profile["y"])
+    v_theory = np.abs(np.asarray(scene.theory.response.v(y)))
+    mid = int(np.argmin(np.abs(y + 0.5 * h)))
+    # The highest column point that stays in the water through the trough (y < -1.5 a).
+    top = int(np.flatnonzero(y < -1.5 * theory)[-1])
+    v_err = np.abs(v) / v_theory - 1
+    return [ratio, n, scene.config.sph.dx, 2 * scene.config.wave.amplitude / scene.config.sph.dx, result.particles,
+            result.steps, theory * 1e3, result.mean_amplitude * 1e3, 100 * (result.mean_amplitude / theory - 1),
+            100 * result.probe_spread, 100 * (float(np.mean(forced)) / theory - 1), float(np.mean(free)) * 1e3,
+            100 * float(v_err[mid]), float(y[top]), 100 * float(v_err[top]), scene.info["nu_effective"],
+            scene.info["c0"], wall, result.particles * result.steps, result.particle_steps_per_second]
+
+
+def markdown(rows):
+    """The table as Markdown text."""
+    cols = ["h/λ", "h/dx", "H/dx", "particles", "steps", "theory mm", "SPH mm", "error", "probe spread",
+            "forced part", "free wave mm", "|v| mid-depth", "|v| near surface (y)", "wall s", "particle-steps"]
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for r in rows:
+        d = dict(zip(HEADER, r))
+        lines.append(
+            f"| {d['h_over_lambda']:g} | {d['h_over_dx']} | {d['H_over_dx']:.1f} | {d['particles']} | {d['steps']} | "
+            f"{d['theory_mm']:.3f} | {d['measured_mm']:.3f} | {d['error_pct']:+.1f} % | {d['probe_spread_pct']:.1f} % | "
+            f"{d['forced_error_pct']:+.1f} % | {d['free_wave_mm']:.2f} | {d['v_mid_error_pct']:+.1f} % | "
+            f"{d['v_surface_error_pct']:+.1f} % ({d['y_surface_m']:.3f} m) | {d['wall_s']:.0f} | "
+            f"{d['particle_steps']:.3g} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(only=None):
+    rows = []
+    for ratio, resolutions in CASES.items():
+        if only is not None and ratio not in only:
+            continue
+        for n in resolutions:
+            row = case(ratio, n)
+            rows.append(row)
+            print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row), flush=True)
+    if only is not None:
+        return
+    write_csv("pedal_accuracy", HEADER, rows)
+    text = ("# Pedal tank started in its steady wave: accuracy against the viscous linear theory\n\n"
+            f"2D, λ = 1 m, 2a/λ = 0.01, ω̄ = 1 deep-water design, α = 0.01, δ = 0.1, h = 1.3 dx, Wendland, "
+            f"{PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
+            "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory.\n\n"
+            + markdown(rows))
+    (RESULTS / "pedal_accuracy.md").write_text(text)
+
+
+if __name__ == "__main__":
+    only = [float(v) for v in sys.argv[sys.argv.index("--only") + 1].split(",")] if "--only" in sys.argv else None
+    main(only)
