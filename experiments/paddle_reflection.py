@@ -1,13 +1,14 @@
 """Absorber reflection: the damping zone and a 1:5 plane beach, reflection coefficient |A_R|/|A_I| against
 wave period by Mansard & Funke (1980) least-squares separation over five probes (Goda & Suzuki's
-two-probe estimate from the outer pair is reported too).
+two-probe estimate from the first and third probes, and a five-probe fit of two waves that decay at the
+scheme's numerical rate, are reported too).
 
 h = 0.24 m, dx = 0.02 m (h/dx = 12), λ = 0.7, 1.0, 1.5 m (kh = 2.15, 1.51, 1.01), H/λ = 0.03 (piston);
 a 1.6 m working section, then the absorber: damping zone 1.0 m (automatic strength) or a beach of slope
 0.2 whose toe is 1.6 m from the paddle (it reaches the still level 1.2 m further on). Probes at
 0.7..1.3 m every 0.15 m; the run lasts until the wave reflected from the absorber has reached the probes
 and been steady for two periods. Writes results/paddle_reflection.csv and .png.
-Run: python experiments/paddle_reflection.py [damping|slope]
+Run: python experiments/paddle_reflection.py [damping|slope]; ``... analyse`` re-derives the table from the run files.
 """
 
 from __future__ import annotations
@@ -55,15 +56,70 @@ def run_case(kind, wavelength):
     return row
 
 
+def decaying_separation(x, amplitudes, k, deltas=np.linspace(0.0, 1.5, 301)):
+    """Incident/reflected separation that allows for the scheme's numerical decay: least squares of
+    η(x) = A_I e^{(ik - δ)(x - x0)} + A_R e^{(-ik + δ)(x - x0)} (both waves decay in their direction of travel),
+    δ (1/m) chosen on a grid to minimise the misfit. Returns (|A_R|/|A_I|, δ, relative rms residual)."""
+    x = np.asarray(x, dtype=float) - x[0]
+    best = None
+    for delta in deltas:
+        m = np.stack([np.exp((1j * k - delta) * x), np.exp((-1j * k + delta) * x)], axis=1)
+        coef, *_ = np.linalg.lstsq(m, amplitudes, rcond=None)
+        res = np.linalg.norm(m @ coef - amplitudes) / (abs(coef[0]) * np.sqrt(x.size))
+        if best is None or res < best[2]:
+            best = (abs(coef[1]) / abs(coef[0]), float(delta), float(res))
+    return best
+
+
+def analyse():
+    """Re-derive the reflection coefficients of every run file present (three estimators) and rewrite
+    results/paddle_reflection.csv; returns the rows."""
+    import h5py
+
+    from fsiwave.analysis.harmonics import fit_last_periods
+
+    rows = []
+    for kind in ABSORBERS:
+        for lam in WAVELENGTHS:
+            path = RESULTS / f"paddle_reflection_{kind}_{lam:g}.h5"
+            if not path.exists():
+                continue
+            with h5py.File(path, "r") as f:
+                t, eta, x = f["time"][()], f["probes/eta"][()], f["probes/x"][()]
+                omega, k = float(f.attrs["omega"]), float(f.attrs["scene_k"])
+                fit_periods = float(f.attrs["fit_periods"])
+                wall, particles, steps = (float(f.attrs["wall_seconds"]), int(f.attrs["particles"]),
+                                          int(f.attrs["steps"]))
+            amps = np.asarray(fit_last_periods(t, eta, omega, fit_periods).complex_amplitude)
+            mf = separate_amplitudes(x, amps, k, x_reference=x[0])
+            gs = separate_amplitudes(x[[0, 2]], amps[[0, 2]], k, x_reference=x[0])
+            r_decay, delta, res_decay = decaying_separation(x, amps, k)
+            rows.append(dict(absorber=kind, wavelength=lam, period=2 * math.pi / omega, kh=k * DEPTH,
+                             reflection_mansard_funke=float(mf.reflection_coefficient),
+                             residual_mf=float(mf.residual),
+                             reflection_goda_suzuki=float(gs.reflection_coefficient), quality_gs=float(gs.quality),
+                             reflection_with_decay=r_decay, decay_per_m=delta, residual_with_decay=res_decay,
+                             incident_amplitude=float(abs(mf.incident)), target_amplitude=0.015 * lam,
+                             particles=particles, steps=steps, wall_seconds=wall))
+    with open(RESULTS / "paddle_reflection.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    for r in rows:
+        print({k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()})
+    return rows
+
+
 def main(argv):
+    if argv[1:] == ["analyse"]:
+        analyse()
+        plot()
+        return
     kinds = argv[1:] or list(ABSORBERS)
     RESULTS.mkdir(parents=True, exist_ok=True)
     for kind in kinds:
         rows = [run_case(kind, lam) for lam in WAVELENGTHS]
-        with open(RESULTS / f"paddle_reflection_{kind}.csv", "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-            w.writeheader()
-            w.writerows(rows)
+    analyse()
     plot()
 
 
@@ -75,14 +131,18 @@ def plot():
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6, 4))
-    for kind in ABSORBERS:
-        path = RESULTS / f"paddle_reflection_{kind}.csv"
-        if path.exists():
-            rows = list(csv.DictReader(open(path)))
-            ax.plot([float(r["period"]) for r in rows], [float(r["reflection_mansard_funke"]) for r in rows], "o-",
-                    label=f"{kind} (Mansard-Funke, 5 probes)")
-            ax.plot([float(r["period"]) for r in rows], [float(r["reflection_goda_suzuki"]) for r in rows], "x--",
-                    label=f"{kind} (Goda-Suzuki, 2 probes)")
+    path = RESULTS / "paddle_reflection.csv"
+    all_rows = list(csv.DictReader(open(path))) if path.exists() else []
+    for kind, colour in zip(ABSORBERS, ("C0", "C1")):
+        rows = [r for r in all_rows if r["absorber"] == kind]
+        if rows:
+            period = [float(r["period"]) for r in rows]
+            ax.plot(period, [float(r["reflection_mansard_funke"]) for r in rows], "o-", color=colour,
+                    label=f"{kind}: Mansard-Funke, 5 probes")
+            ax.plot(period, [float(r["reflection_goda_suzuki"]) for r in rows], "x:", color=colour,
+                    label=f"{kind}: Goda-Suzuki, 2 probes")
+            ax.plot(period, [float(r["reflection_with_decay"]) for r in rows], "s--", color=colour, mfc="none",
+                    label=f"{kind}: 5 probes, decaying waves")
     ax.axhline(0.05, color="k", lw=0.8, ls=":")
     ax.set_xlabel("wave period T (s)")
     ax.set_ylabel("reflection coefficient |A_R| / |A_I|")

@@ -7,8 +7,9 @@ particles). Spacings D = 4, 2.857 and 2 m (λ/D = 15, 21, 30; H/D = 1, 1.4, 2: w
 machine could run in the time available), 16 periods (ramp 2, fit over the last 2): the wave has
 reached six wavelengths and is steady there. The paper's D ≈ 0.1 m (λ/D = 600)
 would need about 2.1 million particles and 0.9 million steps here (2·10^12 particle-steps, months on two
-cores), so the required spacing is extrapolated from the three runs: the loss over six wavelengths,
-1 - a(6λ)/a(0.5λ), is fitted as C D^p.
+cores), so the required spacing is extrapolated from the three runs: from the loss over six wavelengths,
+1 - a(6.5λ)/a(0.5λ), the exponential decay rate δ = -ln(1 - loss)/(6λ) is fitted as C D^p and solved for
+a 10 % loss.
 
 Writes results/paddle_towtank.csv (amplitude vs distance per D), results/paddle_towtank_loss.csv,
 results/paddle_towtank.png and the run files. Run: python experiments/paddle_towtank.py [D ...]
@@ -81,15 +82,20 @@ def main(argv):
         w.writeheader()
         w.writerows(rows)
     if len(losses) >= 2:
+        # The amplitude decays exponentially, a = a0 exp(-delta x), so the loss saturates at 100 %: extrapolate
+        # the decay rate delta = -ln(1 - loss) / (6 λ), fitted as C D^p, not the loss itself.
         d = np.array([r["D"] for r in losses])
-        l = np.array([r["loss_six_wavelengths"] for r in losses])
-        p, logc = np.polyfit(np.log(d), np.log(l), 1)
-        d10 = math.exp((math.log(0.10) - logc) / p)
-        for r in losses:
+        delta = np.array([-math.log(1.0 - r["loss_six_wavelengths"]) / (6 * WAVELENGTH) for r in losses])
+        p, logc = np.polyfit(np.log(d), np.log(delta), 1)
+        delta10 = -math.log(0.9) / (6 * WAVELENGTH)
+        d10 = math.exp((math.log(delta10) - logc) / p)
+        for r, dr in zip(losses, delta):
+            r["decay_rate_per_m"] = dr
             r["fit_exponent_p"] = p
             r["fit_D_for_10_percent"] = d10
-        print(f"loss ≈ {math.exp(logc):.3g} D^{p:.2f}: 10 % over six wavelengths needs D ≈ {d10:.3g} m "
-              f"(λ/D ≈ {WAVELENGTH / d10:.0f})", flush=True)
+        print(f"decay rate ≈ {math.exp(logc):.3g} D^{p:.2f} 1/m: 10 % loss over six wavelengths needs D ≈ {d10:.3g} m "
+              f"(λ/D ≈ {WAVELENGTH / d10:.0f}, H/D ≈ {2 * AMPLITUDE / d10:.0f}, about "
+              f"{LENGTH * DEPTH / d10 ** 2:.3g} particles in the full tank)", flush=True)
     with open(RESULTS / "paddle_towtank_loss.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(losses[-1]))
         w.writeheader()

@@ -1,11 +1,12 @@
-"""Side by side: a pedal tank and a piston paddle tank asked for the same wave (λ = 1 m, a = 0.02 m,
-h = 0.5 m, kh = 3.14, dx = 0.02 m: λ/dx = 50, h/dx = 25, H/dx = 2; coarse, to fit a shared two-core machine).
+"""Side by side: a pedal tank and a piston paddle tank asked for the same wave: λ = 1 m, a = 0.0125 m
+(H/λ = 0.025), h = 0.1 m (h/λ = 0.1, kh = 0.63, the pedal tank's home ground), dx = 0.0125 m (λ/dx = 80,
+h/dx = 8, H/dx = 2; coarse, to fit a shared two-core machine).
 
-Pedal: periodic, one wavelength long, the paper's deep-water design (ω² = g k, the Airy orbit at the bed
-scaled by the viscous pedal theory with the scheme's viscosity), 10 periods (ramp 3, fit over the last 3).
-At kh = π the free wave's frequency differs from √(g k) by 0.2 %, so both tanks make the same wave; at
-shallower depths the pedal wave at the free-wave frequency is resonant (the viscous theory sets its
-orbit, and the response takes tens of periods to settle), which is why this comparison is in deep water.
+Pedal: periodic, one wavelength long, the paper's deep-water design (ω² = g k, the Airy deep-water orbit at
+the bed, scaled by the viscous pedal theory with the scheme's viscosity), 10 periods (ramp 3, fit over the
+last 3). A paddle can only make the free wave of that λ, at ω² = g k tanh kh (25 % lower frequency here):
+same wavelength, amplitude and depth, not the same period; the pedal's forced wave is the one the paper
+uses to mimic deep-water kinematics in shallow tanks.
 Paddle: 2.2 m working section plus a 0.8 m damping zone, 7 periods (ramp 1.5, fit over the last 2).
 Test section: the pedal probes (anywhere: the wave is uniform) and the paddle probes at 1.5 λ ± λ/4
 (beyond the evanescent field). For each: amplitude error against the target, phase error against the
@@ -26,7 +27,7 @@ import numpy as np
 from fsiwave.theory import dispersion_k
 from paddle_common import RESULTS, paddle_toml, run_text
 
-WAVELENGTH, AMPLITUDE, DEPTH, DX = 1.0, 0.02, 0.5, 0.02
+WAVELENGTH, AMPLITUDE, DEPTH, DX = 1.0, 0.0125, 0.1, 0.0125
 
 
 def wrap(phase):
@@ -69,10 +70,11 @@ def main():
                      phase_error_deg=float(np.mean(phase_err)), probe_spread_pct=100 * result.probe_spread,
                      particles=result.particles, steps=result.steps,
                      particle_steps=float(result.particles) * result.steps, wall_seconds=wall,
-                     simulated_periods=10.0, evanescent_free="whole tank (0..L)", tank_length=WAVELENGTH))
+                     simulated_periods=10.0, evanescent_free="whole tank (0..L)", tank_length=WAVELENGTH,
+                     period=scene.period))
     print(rows[-1], flush=True)
 
-    probes = np.concatenate([np.arange(0.1, 1.0, 0.05), np.arange(1.0, 2.2001, 0.1)])
+    probes = np.concatenate([np.arange(0.05, 1.0, 0.05), np.arange(1.0, 2.2001, 0.1)])
     text = paddle_toml("piston", DEPTH, WAVELENGTH, AMPLITUDE, DX, 3.0, "damping", 0.8, periods=7.0, ramp=1.5,
                        fit=2.0, probes=probes)
     scene, result, wall = run_text(text, "pedal_vs_paddle_paddle")
@@ -94,7 +96,7 @@ def main():
                      particles=result.particles, steps=result.steps,
                      particle_steps=float(result.particles) * result.steps, wall_seconds=wall,
                      simulated_periods=7.0, evanescent_free=f"x > {x_free:.3f} m ({x_free / DEPTH:.2f} h)",
-                     tank_length=3.0))
+                     tank_length=3.0, period=scene.period))
     print(rows[-1], flush=True)
     with open(RESULTS / "pedal_vs_paddle.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -110,7 +112,7 @@ def main():
               ("tank length (m)", "tank_length", "{:g}"),
               ("particles", "particles", "{:d}"), ("steps", "steps", "{:d}"),
               ("particles × steps", "particle_steps", "{:.3g}"), ("wall time (s)", "wall_seconds", "{:.0f}"),
-              ("simulated periods", "simulated_periods", "{:g}"),
+              ("wave period (s)", "period", "{:.4f}"), ("simulated periods", "simulated_periods", "{:g}"),
               ("region free of evanescent effects", "evanescent_free", "{}")]
     for label, key, fmt in fields:
         table.append(f"| {label} | " + " | ".join(fmt.format(r[key]) for r in rows) + " |")
