@@ -59,7 +59,12 @@ def load(args):
     if args.out:
         overrides.insert(0, f"output.file={_quote(args.out)}")
     if args.config:
-        return load_config(args.config, overrides)
+        try:
+            return load_config(args.config, overrides)
+        except ValueError as exc:
+            if str(exc).startswith("invalid TOML"):  # name the file: the parser's message only gives line/column
+                raise type(exc)(f"--config {args.config}: {exc}") from None
+            raise
     return load_config(text=DEFAULT_TANK_TOML, overrides=overrides)
 
 
