@@ -6,7 +6,8 @@ near field in the first wavelength against ``fsiwave.theory.paddle_near_field`` 
 (H/dx = 10, λ/dx = 133, h/dx = 32), fluid 2.6 m long with a 0.6 m damping zone, 6 periods (1 period
 ramp, fit over the last 1.5: the fully ramped wave has passed 2 λ by then). Writes results/paddle_biesel.csv, results/paddle_near_field.csv and .png, and the run files.
 Run: python experiments/paddle_biesel.py [piston|flap] (one paddle per process; both by default, in turn);
-``python experiments/paddle_biesel.py plot`` redraws the figure from the CSV files.
+``python experiments/paddle_biesel.py plot`` redraws the figure from the CSV files, ``... refit`` measures
+the sensitivity of the amplitudes to the fit window and harmonics from the run files.
 """
 
 from __future__ import annotations
@@ -86,9 +87,43 @@ def plot():
     fig.savefig(RESULTS / "paddle_near_field.png", dpi=120)
 
 
+def refit():
+    """Sensitivity of the measured amplitudes to the fit: window start (periods) and harmonics fitted together,
+    from the run files; writes results/paddle_biesel_refit.csv."""
+    import h5py
+
+    from fsiwave.analysis.harmonics import fit_harmonic
+
+    rows = []
+    for paddle in ("piston", "flap"):
+        path = RESULTS / f"paddle_biesel_{paddle}.h5"
+        if not path.exists():
+            continue
+        with h5py.File(path, "r") as f:
+            t, eta, x, omega = f["time"][()], f["probes/eta"][()], f["probes/x"][()], float(f.attrs["omega"])
+            target = float(f.attrs["theory_amplitude"])
+        period = 2 * np.pi / omega
+        for start, harmonics in ((4.0, 3), (4.5, 1), (4.5, 3), (5.0, 1), (5.0, 3)):
+            a = fit_harmonic(t, eta, omega, t_start=start * period, t_end=t[-1], harmonics=harmonics).amplitude
+            a0, delta = decay_fit(x, a, 0.5, 2.0)
+            band = (x >= 1.0) & (x <= 2.0)
+            rows.append(dict(paddle=paddle, fit_start_periods=start, harmonics=harmonics,
+                             mean_1_2_over_biesel=float(np.mean(a[band]) / target), x0_over_biesel=a0 / target,
+                             decay_per_m=delta, first_probe_over_biesel=float(a[0] / target)))
+    with open(RESULTS / "paddle_biesel_refit.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    for r in rows:
+        print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in r.items()})
+
+
 def main(argv):
     if argv[1:] == ["plot"]:
         plot()
+        return
+    if argv[1:] == ["refit"]:
+        refit()
         return
     which = argv[1:] or ["piston", "flap"]
     RESULTS.mkdir(parents=True, exist_ok=True)

@@ -2,7 +2,7 @@
 displacement amplitude at the still-water level) against h/λ for a piston and a floor-hinged flap: SPH at
 three depths against Biésel's transfer function (the curve over 0.02 <= h/λ <= 1).
 
-λ = 1 m, H/λ = 0.04, h/λ = 0.08, 0.24, 0.6 with λ/dx = 100, 50, 40 (h/dx = 8, 12, 24; H/dx = 4, 2, 1.6).
+λ = 1 m, H/λ = 0.04 (0.018 for the shallow flap, whose stroke would otherwise exceed the depth), h/λ = 0.08, 0.24, 0.6 with λ/dx = 100, 50, 40 (h/dx = 8, 12, 24; H/dx = 4, 2, 1.6).
 The generated amplitude is the fit a0 exp(-δx) over λ/2..1.5λ extrapolated to the paddle, which removes
 the scheme's numerical decay; the raw mean over λ..1.5λ is reported too. Writes results/paddle_efficiency.csv,
 results/paddle_efficiency_theory.csv and results/paddle_efficiency.png.
@@ -36,7 +36,9 @@ def run_case(paddle, h_over_lambda, n_per_wavelength):
     cg_over_c = 0.5 * (1 + 2 * kh / math.sinh(2 * kh))
     periods = math.ceil(3.5 + 1.5 / cg_over_c)
     probes = np.arange(0.25, 1.5001, 0.05) * WAVELENGTH
-    text = paddle_toml(paddle, depth, WAVELENGTH, 0.02 * WAVELENGTH, dx, 2.25 * WAVELENGTH, "damping",
+    # H/λ = 0.04, or less where that stroke would exceed 0.7 h (the scene refuses S > h): the shallow flap
+    amplitude = min(0.02 * WAVELENGTH, 0.35 * depth * float(biesel(paddle, depth / WAVELENGTH)))
+    text = paddle_toml(paddle, depth, WAVELENGTH, amplitude, dx, 2.25 * WAVELENGTH, "damping",
                        0.75 * WAVELENGTH, periods=float(periods), ramp=1.5, fit=2.0, probes=probes)
     scene, result, wall = run_text(text, f"paddle_efficiency_{paddle}_{h_over_lambda:.3g}")
     x, amp = result.probes_x, result.amplitude
@@ -44,6 +46,7 @@ def run_case(paddle, h_over_lambda, n_per_wavelength):
     half_stroke = 0.5 * scene.info["stroke"]
     raw = float(np.mean(amp[(x >= WAVELENGTH) & (x <= 1.5 * WAVELENGTH)]))
     row = dict(paddle=paddle, h_over_lambda=depth / WAVELENGTH, kh=kh, dx=dx, depth_over_dx=depth / dx,
+               wave_height_over_dx=2 * amplitude / dx,
                stroke=2 * half_stroke, efficiency_biesel=scene.info["height_to_stroke"],
                efficiency_sph_x0=a0 / half_stroke, efficiency_sph_1_1p5=raw / half_stroke,
                error_x0=a0 / scene.theory_amplitude - 1, error_1_1p5=raw / scene.theory_amplitude - 1,
