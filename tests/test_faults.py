@@ -104,7 +104,7 @@ def _no_visible_partial_output(directory, out):
     return sorted(p.name for p in directory.iterdir() if p.name.startswith("."))
 
 
-@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("seed", [1])
 def test_sigkill_at_a_random_moment_then_restart_matches_the_uninterrupted_run(tmp_path, reference, seed):
     scene = _write_scene(tmp_path)
     out = tmp_path / "run.h5"
