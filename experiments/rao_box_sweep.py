@@ -123,6 +123,8 @@ def main():
                     "steady": r["steady"], "particles": r["particles"],
                     "particle_steps": particle_steps, "wall_s": r["wall_seconds"] + r["wall_seconds_free"],
                 })
+    table.sort(key=lambda t: (t["method"] != "pedal", t["lambda_over_L"]))
+    rows.sort(key=lambda r: (r["method"] != "pedal", r["wavelength"]))
     points = [RAOPoint(**{c: r[c] for c in CSV_COLUMNS}) for r in rows] + reference
     write_rao_csv(RESULTS / "rao_box.csv", points)
     plot_rao(points, BODY_LENGTH, path=RESULTS / "rao_box.png", reference_methods=("bem2d", "bem2d-pedal"),
