@@ -98,6 +98,14 @@ def run_tank(name, overrides, note=""):
            "fluid_y_max": extremes["y_max"], "fluid_y_min": extremes["y_min"],
            "max_outside_domain": extremes["outside"], "domain_y": [float(scene.params.domain_min[1]),
                                                                     float(scene.params.domain_max[1])]}
+    recorders = [g.recorder for g in (sim.solver.driven if sim.solver is not None else [])
+                 if getattr(g, "recorder", None) is not None]
+    if recorders:
+        motion = recorders[0].arrays()["motion"]
+        if motion.size:
+            pitch = np.degrees(motion[:, 4])
+            out.update(body_pitch_max_deg=float(np.max(np.abs(pitch))),
+                       body_heave_range=float(np.ptp(motion[:, 1])))
     if result is not None:
         out["amplitude"] = float(np.mean(result.amplitude))
         out["probe_spread"] = float(result.probe_spread)
@@ -212,6 +220,9 @@ def cases(reduced: bool):
     return [
         ("pedal steep H/λ=0.10", lambda: run_tank(
             "pedal steep H/λ=0.10", pedal_overrides(0.5, 1.0, 0.10, 0.025 / s, per), "deep-water design, h/λ = 0.5")),
+        ("pedal steep H/λ=0.10, 24 periods", lambda: run_tank(
+            "pedal steep H/λ=0.10, 24 periods", pedal_overrides(0.5, 1.0, 0.10, 0.025 / s, 3 * per, fit=3.0),
+            "as above, run three times longer: the deep-water response builds up over the viscous time 1/(2νk²)")),
         ("pedal breaking", lambda: run_tank(
             "pedal breaking", pedal_overrides(0.5, 1.0, 0.10, 0.025 / s, per, **{"wave.pedal_diameter": breaking_diameter(
                 pedal_overrides(0.5, 1.0, 0.10, 0.025 / s, per))}),
@@ -258,6 +269,8 @@ def table(results) -> str:
         elif "peak_force_over_weight" in r:
             amp = (f"peak Fy/mg {r['peak_force_over_weight']:.2f}, max sink {r['max_submergence_over_draft']:.2f} "
                    f"draft, end heave {r['heave_end_over_draft']:+.3f} draft")
+        if "body_pitch_max_deg" in r:
+            amp += f"; pitch max {r['body_pitch_max_deg']:.1f}°, heave range {r['body_heave_range'] * 1e3:.1f} mm"
         energy = ""
         if "wall_work" in r:
             energy = f"{r['energy_gained']:.3g} / {r['wall_work']:.3g} J/m"
