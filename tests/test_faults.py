@@ -39,7 +39,7 @@ checkpoint_every = 0.25
 probes_x = [0.25, 0.75]
 fit_periods = 1.0
 """
-PERIODS = 3.0
+PERIODS = 4.0
 
 
 def _write_scene(directory, periods=PERIODS):
@@ -104,7 +104,7 @@ def _no_visible_partial_output(directory, out):
     return sorted(p.name for p in directory.iterdir() if p.name.startswith("."))
 
 
-@pytest.mark.parametrize("seed", [1])
+@pytest.mark.parametrize("seed", [1, 2])
 def test_sigkill_at_a_random_moment_then_restart_matches_the_uninterrupted_run(tmp_path, reference, seed):
     scene = _write_scene(tmp_path)
     out = tmp_path / "run.h5"
