@@ -103,3 +103,13 @@ def test_a_user_step_above_the_stable_limit_is_refused():
     assert solver.n_steps == 0 and solver.t == 0.0  # refused steps change nothing
     assert solver.step(0.5 * limit) == 0.5 * limit
     np.testing.assert_array_less(solver.stable_dt(), 1.0001 * limit)
+
+
+def test_body_in_steep_waves_pitches_and_stays_sound():
+    hull = pathlib.Path(__file__).resolve().parents[1] / "experiments" / "hulls_rao" / "box_030.stl"
+    body = [f'body.mesh="{hull}"', "body.draft=0.08", "body.cog=[0.0, 0.05]", "body.x=0.5"]
+    r = run_tank("body", pedal_overrides(0.3, 1.0, 0.08, 0.025, 2.0, ramp=1.0, fit=1.0, **{
+        "tank.length": 2.0, "output.probes_x": "[0.25, 1.25, 1.75]"}) + body)
+    _check_sound(r)
+    assert 0.0 < r["body_pitch_max_deg"] < 45.0  # it moves, and does not capsize
+    assert 0.0 < r["body_heave_range"] < 0.3  # it neither sticks nor leaves the 0.3 m deep tank
