@@ -9,8 +9,9 @@ rest-start table ``pedal_e_accuracy`` so the two compare case by case. Also: the
 (forced part at ω and any free wave at the tank's own ω₀, ``forced_and_free``), the vertical-velocity
 amplitude at mid-depth and near the surface against the pedal theory, wall time and particle-steps.
 
-Usage: ``python pedal_accuracy.py --only 0.1`` runs (and caches) one depth; without ``--only`` every case
-is run (or read from the cache) and experiments/results/pedal_accuracy.{csv,md} are written.
+Usage: ``python pedal_accuracy.py --only 0.1 --h-factor 2.0`` runs (and caches) one depth and smoothing
+length; without ``--only`` every case is run (or read from the cache) and
+experiments/results/pedal_accuracy.{csv,md} are written.
 """
 
 import sys
@@ -20,30 +21,41 @@ import numpy as np
 from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, velocity_amplitudes, \
     write_csv
 
-CASES = {0.05: (4, 5, 6), 0.10: (4, 6, 8), 0.15: (6, 9, 12)}
-PERIODS, FIT = 4.0, 3.0
-HEADER = ["h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "particles", "steps", "theory_mm", "measured_mm",
+CASES = {0.05: (4, 6, 8), 0.10: (4, 8, 12), 0.15: (6, 9, 12)}
+FINE_CASES = {0.05: (12,), 0.10: (16,), 0.15: (18,)}
+"""Further resolutions run with h_sml = 2 dx only."""
+H_FACTORS = (1.3, 2.0)
+"""Smoothing length / dx: 1.3 (the configuration default) and 2.0 (free waves within 2 % of linear theory)."""
+PERIODS, FIT = 6.0, 4.0
+HEADER = ["h_factor", "h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "particles", "steps", "theory_mm", "measured_mm",
           "error_pct", "probe_spread_pct", "forced_error_pct", "free_wave_mm", "v_mid_error_pct",
           "y_surface_m", "v_surface_error_pct", "nu_effective_m2s", "c0_ms", "wall_s", "particle_steps",
           "particle_steps_per_s"]
 
 
-def case(ratio, n):
-    """Run one steady-start case (h/λ = ratio, h/dx = n) and return its table row."""
-    overrides = tank_overrides(ratio, n, periods=PERIODS, ramp=0.0, fit=FIT) + ["wave.start=steady"]
+STEEP_CASES = ((2.0, 0.10, 32, 0.032, 4.0, 3.0),)
+"""(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the run at ka ≈ 0.1 with 10 particles per wave height
+(H/dx = 10.2; 11 520 particles, so only 4 periods)."""
+
+
+def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT):
+    """Run one steady-start case (smoothing length / dx = h_factor, h/λ = ratio, h/dx = n, wave steepness
+    2a/λ = steepness, over ``periods`` with the last ``fit`` fitted) and return its table row."""
+    overrides = tank_overrides(ratio, n, periods=periods, ramp=0.0, fit=fit, amplitude_steepness=steepness)
+    overrides += ["wave.start=steady", f"sph.h_factor={h_factor!r}"]
     scene, result, wall = run_case(overrides)
     k, h = 2 * np.pi, ratio
     theory = result.theory_amplitude
     forced, free, _ = forced_and_free(result.time, result.eta, result.omega, free_wave_omega(k, h),
-                                      (PERIODS - FIT) * scene.period)
-    _, v, _ = velocity_amplitudes(result, FIT)
+                                      (periods - fit) * scene.period)
+    _, v, _ = velocity_amplitudes(result, fit)
     y = np.asarray(result.profile["y"])
     v_theory = np.abs(np.asarray(scene.theory.response.v(y)))
     mid = int(np.argmin(np.abs(y + 0.5 * h)))
     # The highest column point that stays in the water through the trough (y < -1.5 a).
     top = int(np.flatnonzero(y < -1.5 * theory)[-1])
     v_err = np.abs(v) / v_theory - 1
-    return [ratio, n, scene.config.sph.dx, 2 * scene.config.wave.amplitude / scene.config.sph.dx, result.particles,
+    return [h_factor, ratio, n, scene.config.sph.dx, 2 * scene.config.wave.amplitude / scene.config.sph.dx, result.particles,
             result.steps, theory * 1e3, result.mean_amplitude * 1e3, 100 * (result.mean_amplitude / theory - 1),
             100 * result.probe_spread, 100 * (float(np.mean(forced)) / theory - 1), float(np.mean(free)) * 1e3,
             100 * float(v_err[mid]), float(y[top]), 100 * float(v_err[top]), scene.info["nu_effective"],
@@ -52,13 +64,13 @@ def case(ratio, n):
 
 def markdown(rows):
     """The table as Markdown text."""
-    cols = ["h/λ", "h/dx", "H/dx", "particles", "steps", "theory mm", "SPH mm", "error", "probe spread",
+    cols = ["h_sml/dx", "h/λ", "h/dx", "H/dx", "particles", "steps", "theory mm", "SPH mm", "error", "probe spread",
             "forced part", "free wave mm", "|v| mid-depth", "|v| near surface (y)", "wall s", "particle-steps"]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
         d = dict(zip(HEADER, r))
         lines.append(
-            f"| {d['h_over_lambda']:g} | {d['h_over_dx']} | {d['H_over_dx']:.1f} | {d['particles']} | {d['steps']} | "
+            f"| {d['h_factor']:g} | {d['h_over_lambda']:g} | {d['h_over_dx']} | {d['H_over_dx']:.1f} | {d['particles']} | {d['steps']} | "
             f"{d['theory_mm']:.3f} | {d['measured_mm']:.3f} | {d['error_pct']:+.1f} % | {d['probe_spread_pct']:.1f} % | "
             f"{d['forced_error_pct']:+.1f} % | {d['free_wave_mm']:.2f} | {d['v_mid_error_pct']:+.1f} % | "
             f"{d['v_surface_error_pct']:+.1f} % ({d['y_surface_m']:.3f} m) | {d['wall_s']:.0f} | "
@@ -66,20 +78,26 @@ def markdown(rows):
     return "\n".join(lines) + "\n"
 
 
-def main(only=None):
+def main(only=None, h_factors=H_FACTORS):
     rows = []
-    for ratio, resolutions in CASES.items():
+    for h_factor, (ratio, resolutions) in ((f, c) for f in h_factors for c in CASES.items()):
         if only is not None and ratio not in only:
             continue
+        if h_factor == 2.0:
+            resolutions = resolutions + FINE_CASES[ratio]
         for n in resolutions:
-            row = case(ratio, n)
+            row = case(h_factor, ratio, n)
             rows.append(row)
             print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row), flush=True)
     if only is not None:
         return
+    if "--no-steep" not in sys.argv:
+        for spec in STEEP_CASES:
+            rows.append(case(*spec))
     write_csv("pedal_accuracy", HEADER, rows)
     text = ("# Pedal tank started in its steady wave: accuracy against the viscous linear theory\n\n"
-            f"2D, λ = 1 m, 2a/λ = 0.01, ω̄ = 1 deep-water design, α = 0.01, δ = 0.1, h = 1.3 dx, Wendland, "
+            f"2D, λ = 1 m, 2a/λ = 0.01, ω̄ = 1 deep-water design, α = 0.01, δ = 0.1, Wendland, smoothing length "
+            "h_sml = 1.3 dx (default) and 2 dx, "
             f"{PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
             "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory.\n\n"
             + markdown(rows))
@@ -88,4 +106,10 @@ def main(only=None):
 
 if __name__ == "__main__":
     only = [float(v) for v in sys.argv[sys.argv.index("--only") + 1].split(",")] if "--only" in sys.argv else None
-    main(only)
+    factors = (tuple(float(v) for v in sys.argv[sys.argv.index("--h-factor") + 1].split(","))
+               if "--h-factor" in sys.argv else H_FACTORS)
+    if "--steep" in sys.argv:
+        for spec in STEEP_CASES:
+            print(case(*spec), flush=True)
+        sys.exit(0)
+    main(only, factors)

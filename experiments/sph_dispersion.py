@@ -11,7 +11,8 @@ Lamb's deep-water 2νk²; γ_SPH/γ_theory ≈ 1 means α h c₀/8 is the viscos
 waves. c₀ = 10 √(g (h + 2a + dx)), the column the start holds.
 
 Usage: ``python sph_dispersion.py 0.1:5,10 0.05:5``; writes experiments/results/sph_dispersion_<h/λ>_<n>.csv
-rows (one per case) which ``--table`` collects into experiments/results/sph_dispersion.csv.
+rows (one per case; variants with other scheme parameters, run through ``case(..., extra=..., tag=...)``, add a
+suffix) which ``--table`` collects into experiments/results/sph_dispersion.{csv,md}.
 """
 
 import dataclasses
@@ -89,15 +90,38 @@ def case(ratio, n, extra=(), params=None, tag=""):
     return row
 
 
+def rows_with_variants():
+    """(variant, row) for every per-case CSV: the variant is the file-name suffix after h/λ and h/dx
+    ("" for the default scheme, e.g. "hf2.0" for sph.h_factor = 2), sorted by variant, h/λ, h/dx."""
+    import csv
+
+    out = []
+    for path in RESULTS.glob("sph_dispersion_*_*.csv"):
+        parts = path.stem.split("_")[2:]
+        with open(path) as f:
+            row = list(csv.reader(f))[1]
+        out.append(("_".join(parts[2:]) or "default", row))
+    return sorted(out, key=lambda vr: (vr[0], float(vr[1][0]), int(vr[1][1])))
+
+
+def markdown_table():
+    """The collected free-wave cases as a Markdown table (frequency errors against the inviscid and the
+    viscous free wave, decay rate against the viscous root, wall time)."""
+    lines = ["| variant | h/λ | h/dx | particles | ω SPH / linear − 1 | ω SPH / viscous − 1 | γ SPH / viscous | "
+             "ν_eff m²/s | wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    for variant, r in rows_with_variants():
+        d = dict(zip(HEADER, r))
+        w_visc = 100 * (float(d["omega_sph"]) / float(d["omega_viscous"]) - 1)
+        lines.append(f"| {variant} | {float(d['h_over_lambda']):g} | {d['h_over_dx']} | {d['particles']} | "
+                     f"{float(d['omega_error_pct']):+.1f} % | {w_visc:+.1f} % | {float(d['gamma_ratio']):.2f} | "
+                     f"{float(d['nu_effective_m2s']):.2g} | {float(d['wall_s']):.0f} |")
+    return "\n".join(lines) + "\n"
+
+
 if __name__ == "__main__":
     if "--table" in sys.argv:
-        import csv
-
-        rows = []
-        for path in sorted(RESULTS.glob("sph_dispersion_*_*.csv")):
-            with open(path) as f:
-                rows += list(csv.reader(f))[1:]
-        write_csv("sph_dispersion", HEADER, rows)
+        write_csv("sph_dispersion", ["variant"] + HEADER, [[v] + r for v, r in rows_with_variants()])
+        (RESULTS / "sph_dispersion.md").write_text(markdown_table())
         sys.exit(0)
     for spec in sys.argv[1:]:
         ratio, ns = spec.split(":")

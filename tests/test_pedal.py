@@ -116,24 +116,25 @@ def test_3d_extrusion(sides):
 
 @pytest.mark.slow
 def test_reduced_pedal_tank_matches_linear_theory():
-    """A coarse 2D tank (λ = 1 m, h = 0.1 m, dx = 0.02 m: 5 particles over the depth, 400 particles).
+    """A coarse 2D tank (λ = 1 m, h = 0.1 m, dx = 0.02 m: 5 particles over the depth, 400 particles), started
+    inside its steady wave (``wave.start = "steady"``: no ramp, so no free wave beats with the forced one
+    and 4 periods suffice).
 
     Forcing at ω̄ = 2 (ω = 2√(gk)), far above the free-wave frequency ω₀ = √(gk tanh kh): the linear response
     η/y_b = 1 / (cosh kh (1 − ω₀²/ω²)) is then only weakly sensitive to how well the coarse SPH tank
     reproduces the free-wave dispersion (δη/η ≈ 2 δω₀/ω₀ · (ω₀²/ω²)/(1 − ω₀²/ω²) ≈ 0.33 δω₀/ω₀), while at
-    ω̄ = 1 (the deep-water design) the same dispersion error is amplified about 2.5 times (see
-    docs/tank.md). The 8 % tolerance allows a free-wave frequency error of 10 % at five particles over
-    the depth (0.33 × 10 % ≈ 3 %) plus the surface position's discretisation (the interpolated surface
-    is uncertain by a fraction of dx; dx/2 of a 10 mm amplitude would be 100 %, but averaged along a smooth
-    profile over 50 particles per wavelength the measured bias is a few %). The probe spread is bounded
-    by the same resolution error; the volume and mean level are conservation checks independent of
-    the wave.
+    ω̄ = 1 (the deep-water design) the same dispersion error is amplified 2.5 times (docs/tank.md). The
+    free wave of this scheme (h_sml = 1.3 dx) runs 8 % fast at this resolution (experiments/sph_dispersion.py),
+    worth 0.33 × 8 % ≈ 3 %; the horizontal bed motion couples into the under-resolved bottom layer a few %
+    more than the viscous theory's Stokes layer does (docs/tank.md). Measured: +4.2 %, probe spread 2.5 %;
+    the 8 % tolerance is about twice that. The volume and mean level are conservation checks independent
+    of the wave.
     """
     from fsiwave.simulation import Simulation
 
     config = load_config(overrides=[
         "tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.01", "wave.omega_bar=2.0",
-        "wave.ramp_periods=2", "run.periods=7", "output.fit_periods=4", "sph.dx=0.02",
+        "wave.start=steady", "run.periods=4", "output.fit_periods=3", "sph.dx=0.02",
         "output.probes_x=[0.125, 0.375, 0.625, 0.875]"])
     scene = build_scene(config)
     result = Simulation(scene, write=False, progress=False).run()
