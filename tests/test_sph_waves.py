@@ -49,7 +49,7 @@ def _free_wave(h_factor, periods=2.5):
 @pytest.mark.slow
 def test_free_wave_frequency_and_decay_at_two_smoothing_lengths():
     """h_sml = 2 dx, six particles over the depth: the free wave's frequency is √(gk tanh kh) within 3 %
-    (measured +0.9 %; the viscous bottom layer's −1.3 % shift of the reference, which the under-resolved SPH
+    (measured +0.9 %; the viscous bottom layer's −1.6 % shift of the reference, which the under-resolved SPH
     wall reproduces only partly, bounds how close it can be) and its decay rate is that of the viscous
     no-slip free wave at ν = α h c₀/8 within a factor 1.5 (measured 0.87; a 2.5-period record pins γ to
     ~±20 %). The default h_sml = 1.3 dx misses the frequency by +7.0 % here (docs/sph.md),
