@@ -126,8 +126,17 @@ def test_sigkill_at_a_random_moment_then_restart_matches_the_uninterrupted_run(t
     hidden = _no_visible_partial_output(tmp_path, out)
     _, _, scalars, _ = read_checkpoint(checkpoint)  # the surviving checkpoint is intact (verified)
     assert 0 < scalars["t"] < PERIODS * 1.0
+    with np.load(tmp_path / "run.checkpoint.h5.history.npz") as history:
+        history_end = float(history["time"][-1])
     restarted = subprocess.run(_tank_command(scene, out, "--set", _quote(checkpoint)), capture_output=True,
                                text=True, timeout=300)
+    if abs(history_end - scalars["t"]) > 1e-9:
+        # the kill fell between the checkpoint's rename and its history's (the gap of the xfail test
+        # below): the restart must then refuse clearly instead of continuing with a hole in the record
+        assert restarted.returncode == 2 and "the samples in between are lost" in restarted.stderr, restarted.stderr
+        assert not out.exists()
+        pytest.xfail("the kill fell between the checkpoint and history renames of fsiwave/simulation.py; "
+                     "the restart refused it clearly")
     assert restarted.returncode == 0, restarted.stderr
     _assert_same_run(out, reference)
     # the temporaries of the killed process are hidden names; none of them is taken for a result
@@ -257,3 +266,20 @@ def test_a_kill_between_checkpoint_and_history_renames_is_detected_or_harmless(t
         return
     np.testing.assert_array_equal(result.time, ref.time)
     np.testing.assert_array_equal(result.eta, ref.eta)
+
+
+def test_a_history_behind_its_checkpoint_is_refused_on_restart(tmp_path, capsys, intact_checkpoint):
+    """What a kill between the two renames leaves (the history one checkpoint behind) is refused clearly."""
+    scene = _write_scene(tmp_path, periods=2.0)
+    checkpoint = tmp_path / "run.checkpoint.h5"
+    checkpoint.write_bytes(intact_checkpoint.read_bytes())
+    with np.load(intact_checkpoint.with_name(intact_checkpoint.name + ".history.npz")) as data:
+        arrays = {name: data[name][:-10] for name in data.files}  # the history of an earlier checkpoint
+    np.savez(tmp_path / "run.checkpoint.h5.history.npz", **arrays)
+    capsys.readouterr()
+    out = tmp_path / "again.h5"
+    code = main(["tank", "--quiet", "--config", str(scene), "--out", str(out), "--set", _quote(checkpoint)])
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert "run.restart: the probe history" in err and "the samples in between are lost" in err
+    assert not out.exists()

@@ -91,6 +91,34 @@ def _check_writable_directory(path: Path, key: str) -> None:
         raise ValueError(f"{key}: directory {str(directory)!r} is not writable ({exc.strerror or exc})") from None
 
 
+def _check_restart_history(checkpoint: Path) -> None:
+    """Refuse a restart whose probe history (``<checkpoint>.history.npz``) does not end at the checkpoint time.
+
+    The checkpoint and its history are renamed into place one after the other; a run killed between
+    the two leaves a history one checkpoint behind, and continuing from it would silently lose the
+    samples in between. A missing checkpoint is left to the simulation's own message.
+    """
+    import numpy as np
+
+    from fsiwave.io.checkpoint import read_checkpoint
+
+    history = checkpoint.with_name(checkpoint.name + ".history.npz")
+    if not checkpoint.is_file() or not history.is_file():
+        return
+    _, _, scalars, _ = read_checkpoint(checkpoint)
+    try:
+        with np.load(history) as data:
+            times = np.asarray(data["time"], dtype=float)
+    except (OSError, ValueError, KeyError) as exc:
+        raise ValueError(f"run.restart: the probe history {str(history)!r} is unreadable ({exc})") from None
+    t = float(scalars["t"])
+    if times.size == 0 or abs(float(times[-1]) - t) > 1e-9 * max(1.0, abs(t)):
+        last = f"{float(times[-1]):.6g} s" if times.size else "no sample"
+        raise ValueError(f"run.restart: the probe history {str(history)!r} ends at {last} but the checkpoint is at "
+                         f"t = {t:.6g} s (the run was stopped while writing its checkpoint); the samples in "
+                         "between are lost, so the run must be started again")
+
+
 def _quote(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
@@ -107,6 +135,8 @@ def run(args) -> int:
         from fsiwave.simulation import checkpoint_path
 
         _check_writable_directory(checkpoint_path(config, out_path), "run.checkpoint_file")
+    if config.run.restart:
+        _check_restart_history(Path(config.run.restart))
     scene = build_scene(config)
     if not args.quiet:
         print(scene.summary(), file=sys.stderr)
