@@ -163,7 +163,7 @@ class Simulation:
             if not Path(restart).is_file():
                 raise SimulationError(f"run.restart: checkpoint {restart!r} not found")
             solver = solver_class.from_checkpoint(restart, list(self.scene.driven))
-            self._load_history(Path(restart))
+            self._load_history(Path(restart), solver.t)
         else:
             solver = solver_class(self.scene.particles, self.scene.params, driven=list(self.scene.driven))
         return solver
@@ -171,16 +171,20 @@ class Simulation:
     def _history_path(self, checkpoint: Path) -> Path:
         return checkpoint.with_name(checkpoint.name + ".history.npz")
 
-    def _load_history(self, checkpoint: Path):
+    def _load_history(self, checkpoint: Path, t: float):
+        # The history is written before its checkpoint (see _checkpoint), so a run killed between the two
+        # leaves a history that runs past the checkpoint's time t: the samples after t are dropped here and
+        # recorded again by the restarted run.
         path = self._history_path(checkpoint)
         if not path.is_file():
             return
         with np.load(path) as data:
-            self._times = list(data["time"])
-            self._eta = list(data["eta"])
-            self._diag = {name[5:]: list(data[name]) for name in data.files if name.startswith("diag_")}
+            keep = int(np.count_nonzero(np.asarray(data["time"]) <= t + 1e-9 * max(1.0, abs(t))))
+            self._times = list(data["time"][:keep])
+            self._eta = list(data["eta"][:keep])
+            self._diag = {name[5:]: list(data[name][:keep]) for name in data.files if name.startswith("diag_")}
             if "profile" in data.files:
-                self._profile = list(data["profile"])
+                self._profile = list(data["profile"][:keep])
 
     # ----------------------------------------------------------------------------------- measurements
     def _elevation(self, x):
@@ -218,21 +222,24 @@ class Simulation:
             callback(self, t)
 
     def _checkpoint(self):
+        # History first, solver state second: whichever rename a kill interrupts, the surviving history
+        # reaches at least the surviving checkpoint's time, and _load_history trims what lies beyond it.
         path = self.checkpoint_path
+        hist = self._history_path(path)
         temp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        temp_hist = hist.with_name(f".{hist.stem}.{os.getpid()}.tmp.npz")
         try:
-            self.solver.save_checkpoint(temp)
-            os.replace(temp, path)
-            hist = self._history_path(path)
-            temp_hist = hist.with_name(f".{hist.stem}.{os.getpid()}.tmp.npz")
             arrays = {"time": np.asarray(self._times), "eta": np.asarray(self._eta)}
             arrays.update({f"diag_{k}": np.asarray(v) for k, v in self._diag.items()})
             if self._profile:
                 arrays["profile"] = np.asarray(self._profile)
             np.savez(temp_hist, **arrays)
             os.replace(temp_hist, hist)
+            self.solver.save_checkpoint(temp)
+            os.replace(temp, path)
         finally:
             temp.unlink(missing_ok=True)
+            temp_hist.unlink(missing_ok=True)
 
     # ------------------------------------------------------------------------------------------- loop
     def run(self) -> RunResult:

@@ -130,13 +130,8 @@ def test_sigkill_at_a_random_moment_then_restart_matches_the_uninterrupted_run(t
         history_end = float(history["time"][-1])
     restarted = subprocess.run(_tank_command(scene, out, "--set", _quote(checkpoint)), capture_output=True,
                                text=True, timeout=300)
-    if abs(history_end - scalars["t"]) > 1e-9:
-        # the kill fell between the checkpoint's rename and its history's (the gap of the xfail test
-        # below): the restart must then refuse clearly instead of continuing with a hole in the record
-        assert restarted.returncode == 2 and "the samples in between are lost" in restarted.stderr, restarted.stderr
-        assert not out.exists()
-        pytest.xfail("the kill fell between the checkpoint and history renames of fsiwave/simulation.py; "
-                     "the restart refused it clearly")
+    # the history is written before its checkpoint: it may run past the checkpoint (trimmed on restart)
+    assert history_end >= scalars["t"] - 1e-9
     assert restarted.returncode == 0, restarted.stderr
     _assert_same_run(out, reference)
     # the temporaries of the killed process are hidden names; none of them is taken for a result
@@ -226,11 +221,10 @@ def test_a_missing_restart_checkpoint_exits_2(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tiny.toml"]
 
 
-@pytest.mark.xfail(strict=True, reason="fsiwave/simulation.py writes the solver checkpoint and its probe history "
-                   "with two separate renames and does not check on restart that they belong together: a kill "
-                   "between the two renames leaves a history one checkpoint behind, and the restarted run then "
-                   "lacks the samples in between (this tiny run then stops with an unrelated fit-window error)")
-def test_a_kill_between_checkpoint_and_history_renames_is_detected_or_harmless(tmp_path, monkeypatch):
+@pytest.mark.parametrize("dies_in", ["history", "checkpoint"])
+def test_a_kill_inside_a_checkpoint_write_is_harmless(tmp_path, monkeypatch, dies_in):
+    """A run killed while writing its third checkpoint (in the history write, or between the history's
+    rename and the solver state's) restarts from what survived and reproduces the uninterrupted run."""
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.config import load_config
     from fsiwave.simulation import Simulation
@@ -243,29 +237,31 @@ def test_a_kill_between_checkpoint_and_history_renames_is_detected_or_harmless(t
         pass
 
     calls = {"n": 0}
-    real_savez = np.savez
+    if dies_in == "history":
+        target, name = np, "savez"
+    else:  # the history of this checkpoint is already renamed into place, the solver state not yet
+        from fsiwave.sph import Solver
+        target, name = Solver, "save_checkpoint"
+    real = getattr(target, name)
 
-    def dying_savez(*args, **kwargs):
+    def dying(*args, **kwargs):
         calls["n"] += 1
-        if calls["n"] == 3:  # the third checkpoint: solver state already renamed, history not yet written
+        if calls["n"] == 3:
             raise Killed
-        return real_savez(*args, **kwargs)
+        return real(*args, **kwargs)
 
-    monkeypatch.setattr(np, "savez", dying_savez)
+    monkeypatch.setattr(target, name, dying)
     out = tmp_path / "run.h5"
     config = load_config(scene_path, [f'output.file="{out}"'])
     with pytest.raises(Killed):
         Simulation(build_scene(config), progress=False).run()
-    monkeypatch.setattr(np, "savez", real_savez)
+    monkeypatch.setattr(target, name, real)
     checkpoint = tmp_path / "run.checkpoint.h5"
-    try:
-        result = Simulation(build_scene(load_config(scene_path, [f'output.file="{out}"', _quote(checkpoint)])),
-                            progress=False).run()
-    except (ValueError, RuntimeError) as exc:  # a clear refusal is an acceptable answer too
-        assert "history" in str(exc)
-        return
-    np.testing.assert_array_equal(result.time, ref.time)
-    np.testing.assert_array_equal(result.eta, ref.eta)
+    result = Simulation(build_scene(load_config(scene_path, [f'output.file="{out}"', _quote(checkpoint)])),
+                        progress=False).run()
+    # the restarted run lays its sample grid out from the checkpoint time: equal to round-off, not bitwise
+    np.testing.assert_allclose(result.time, ref.time, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(result.eta, ref.eta, rtol=0, atol=1e-9 * np.abs(ref.eta).max())
 
 
 def test_a_history_behind_its_checkpoint_is_refused_on_restart(tmp_path, capsys, intact_checkpoint):

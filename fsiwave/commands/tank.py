@@ -92,11 +92,12 @@ def _check_writable_directory(path: Path, key: str) -> None:
 
 
 def _check_restart_history(checkpoint: Path) -> None:
-    """Refuse a restart whose probe history (``<checkpoint>.history.npz``) does not end at the checkpoint time.
+    """Refuse a restart whose probe history (``<checkpoint>.history.npz``) ends before the checkpoint time.
 
-    The checkpoint and its history are renamed into place one after the other; a run killed between
-    the two leaves a history one checkpoint behind, and continuing from it would silently lose the
-    samples in between. A missing checkpoint is left to the simulation's own message.
+    The simulation writes the history before the checkpoint, so an interrupted checkpoint leaves a
+    history that reaches past the checkpoint (trimmed on restart); a history that ends earlier was
+    replaced or damaged by hand, and continuing from it would silently lose the samples in between.
+    A missing checkpoint is left to the simulation's own message.
     """
     import numpy as np
 
@@ -112,7 +113,7 @@ def _check_restart_history(checkpoint: Path) -> None:
     except (OSError, ValueError, KeyError) as exc:
         raise ValueError(f"run.restart: the probe history {str(history)!r} is unreadable ({exc})") from None
     t = float(scalars["t"])
-    if times.size == 0 or abs(float(times[-1]) - t) > 1e-9 * max(1.0, abs(t)):
+    if times.size == 0 or float(times[-1]) < t - 1e-9 * max(1.0, abs(t)):
         last = f"{float(times[-1]):.6g} s" if times.size else "no sample"
         raise ValueError(f"run.restart: the probe history {str(history)!r} ends at {last} but the checkpoint is at "
                          f"t = {t:.6g} s (the run was stopped while writing its checkpoint); the samples in "
