@@ -4,14 +4,16 @@
 theory at the SPH scheme's own viscosity α h c₀/8), steepness 2a/λ = 0.01, ``wave.start = "steady"``: the
 fluid starts on the linear solution (displacement, velocity, pressure) and the bottom on its orbit without
 a ramp, so the ramp's free wave of the rest start is absent. ``PERIODS`` periods, the amplitude fitted at ω
-over the last ``FIT`` periods at four probes; the same resolutions (particles over the depth h/dx) as the
-rest-start table ``pedal_e_accuracy`` so the two compare case by case. Also: the two-frequency diagnostic
+over the last ``FIT`` periods at four probes, at three or four resolutions (particles over the depth h/dx) per
+depth, with the default smoothing length h_sml = 1.3 dx and with 2 dx, plus one steeper run (ka ≈ 0.1) at ten
+particles per wave height (``STEEP_CASES``). Also: the two-frequency diagnostic
 (forced part at ω and any free wave at the tank's own ω₀, ``forced_and_free``), the vertical-velocity
 amplitude at mid-depth and near the surface against the pedal theory, wall time and particle-steps.
 
 Usage: ``python pedal_accuracy.py --only 0.1 --h-factor 2.0`` runs (and caches) one depth and smoothing
-length; without ``--only`` every case is run (or read from the cache) and
-experiments/results/pedal_accuracy.{csv,md} are written.
+length, ``--steep`` the steep case; without them every case is run (or read from the cache of
+``pedal_common.run_case``) and experiments/results/pedal_accuracy.{csv,md} are written (``--no-steep``
+leaves the steep case out).
 """
 
 import sys
@@ -33,9 +35,9 @@ HEADER = ["h_factor", "h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "partic
           "particle_steps_per_s"]
 
 
-STEEP_CASES = ((2.0, 0.10, 32, 0.032, 4.0, 3.0),)
-"""(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the run at ka ≈ 0.1 with 10 particles per wave height
-(H/dx = 10.2; 11 520 particles, so only 4 periods)."""
+STEEP_CASES = ((2.0, 0.10, 24, 0.042, 3.0, 2.0),)
+"""(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the run at ten particles per wave height (H/dx = 10.1,
+ka = 0.13, 6 720 particles, so only 3 periods: what the shared machine allowed)."""
 
 
 def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT):
@@ -65,7 +67,8 @@ def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT):
 def markdown(rows):
     """The table as Markdown text."""
     cols = ["h_sml/dx", "h/λ", "h/dx", "H/dx", "particles", "steps", "theory mm", "SPH mm", "error", "probe spread",
-            "forced part", "free wave mm", "|v| mid-depth", "|v| near surface (y)", "wall s", "particle-steps"]
+            "forced part", "free wave mm", "v amplitude mid-depth", "v amplitude near surface (y)", "wall s",
+            "particle-steps"]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
         d = dict(zip(HEADER, r))
@@ -99,7 +102,10 @@ def main(only=None, h_factors=H_FACTORS):
             f"2D, λ = 1 m, 2a/λ = 0.01, ω̄ = 1 deep-water design, α = 0.01, δ = 0.1, Wendland, smoothing length "
             "h_sml = 1.3 dx (default) and 2 dx, "
             f"{PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
-            "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory.\n\n"
+            "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory"
+            + ("" if "--no-steep" in sys.argv else "; the last row: 2a/λ = "
+               + ", ".join(f"{c[3]:g} ({c[4]:g} periods, fit over the last {c[5]:g})" for c in STEEP_CASES))
+            + ".\n\n"
             + markdown(rows))
     (RESULTS / "pedal_accuracy.md").write_text(text)
 
