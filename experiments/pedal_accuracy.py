@@ -20,8 +20,8 @@ import sys
 
 import numpy as np
 
-from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, velocity_amplitudes, \
-    write_csv
+from fsiwave.analysis.harmonics import fit_last_periods
+from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, write_csv
 
 CASES = {0.05: (4, 6, 8), 0.10: (4, 8, 12), 0.15: (6, 9, 12)}
 FINE_CASES = {0.05: (12,), 0.10: (16,), 0.15: (18,)}
@@ -50,12 +50,15 @@ def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT):
     theory = result.theory_amplitude
     forced, free, _ = forced_and_free(result.time, result.eta, result.omega, free_wave_omega(k, h),
                                       (periods - fit) * scene.period)
-    _, v, _ = velocity_amplitudes(result, fit)
+    # Column points above the trough see no fluid part of the time (NaN); only points wet throughout count.
+    wet = np.all(np.isfinite(result.profile["vel"][:, :, 1]), axis=0)
+    v = np.full(wet.shape, np.nan, dtype=complex)
+    v[wet] = fit_last_periods(result.time, result.profile["vel"][:, wet, 1], result.omega, fit).complex_amplitude
     y = np.asarray(result.profile["y"])
     v_theory = np.abs(np.asarray(scene.theory.response.v(y)))
     mid = int(np.argmin(np.abs(y + 0.5 * h)))
     # The highest column point that stays in the water through the trough (y < -1.5 a).
-    top = int(np.flatnonzero(y < -1.5 * theory)[-1])
+    top = int(np.flatnonzero((y < -1.5 * theory) & wet)[-1])
     v_err = np.abs(v) / v_theory - 1
     return [h_factor, ratio, n, scene.config.sph.dx, 2 * scene.config.wave.amplitude / scene.config.sph.dx, result.particles,
             result.steps, theory * 1e3, result.mean_amplitude * 1e3, 100 * (result.mean_amplitude / theory - 1),
