@@ -11,6 +11,7 @@ like. The solver box leaves room above the surface for the crest and below the b
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -18,7 +19,8 @@ import numpy as np
 from fsiwave.motions import PedalBottom, Ramp
 from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import GRAVITY, Config, ConfigError
-from fsiwave.sph import MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
+from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
+from fsiwave.sph.eos import density_from_pressure
 
 __all__ = ["build", "drive_frequency", "steady_wave_particles", "RHO0"]
 
@@ -57,9 +59,6 @@ def steady_wave_particles(particles: Particles, response, k: float, length: floa
     Together with a bottom already on its orbit (no ramp) no free wave is excited, so the tank is steady
     from the start up to the discretisation's own adjustment. Walls are left as they are.
     """
-    from fsiwave.sph import FLUID
-    from fsiwave.sph.eos import density_from_pressure
-
     fluid = np.flatnonzero(particles.kind == FLUID)
     h = float(np.asarray(response.h))
     x0 = particles.pos[fluid, 0]
@@ -77,8 +76,6 @@ def steady_wave_particles(particles: Particles, response, k: float, length: floa
     p = np.maximum(-rho0 * g * y0 + np.real((p_dyn - rho0 * g * xi_y) * phase), 0.0)
     pressure[fluid] = p
     rho[fluid] = density_from_pressure(p, "tait", rho0, c0, TAIT_GAMMA)
-    import dataclasses
-
     return dataclasses.replace(particles, pos=pos, vel=vel, rho=rho, pressure=pressure)
 
 
