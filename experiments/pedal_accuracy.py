@@ -24,7 +24,7 @@ from fsiwave.analysis.harmonics import fit_last_periods
 from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, write_csv
 
 CASES = {0.05: (4, 6, 8), 0.10: (4, 8, 12), 0.15: (6, 9, 12)}
-FINE_CASES = {0.05: (12,), 0.10: (16,), 0.15: (18,)}
+FINE_CASES = {0.05: (12, 16), 0.10: (16, 24), 0.15: (18, 24)}
 """Further resolutions run with h_sml = 2 dx only."""
 H_FACTORS = (1.3, 2.0)
 """Smoothing length / dx: 1.3 (the configuration default) and 2.0 (free waves within 2 % of linear theory)."""
