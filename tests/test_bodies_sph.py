@@ -39,12 +39,16 @@ def test_box_released_at_equilibrium_stays_there():
     assert np.mean(force[late, 1]) == pytest.approx(body.mass * 9.81, rel=0.02)
 
 
+@pytest.mark.xfail(strict=True, reason="measured +1.5 % above rho g V (averaged over 0.5-1.0 s) at dx = 0.02 m, "
+                   "box 10 x 5 spacings, h = 1.3 dx (+1.1 to +1.2 % at h = 2 dx): the 1 % target is not met at this "
+                   "resolution; over 0.2-0.5 s alone the mean happens to fall within 1 %")
 def test_archimedes_on_a_fixed_submerged_box():
     breadth, height = 0.2, 0.1
     poly = box_polygon(breadth, height) - np.array([0.0, height / 2])
     particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=DX, length=1.2, depth=0.3)
-    t, motion, force, solver = run(particles, params, body, 0.5, every=5)
-    late = t > 0.2
+    # averaged over 0.5-1.0 s, after the start-up pressure waves have died down
+    t, motion, force, solver = run(particles, params, body, 1.0, every=5)
+    late = t > 0.5
     buoyancy = 1000.0 * 9.81 * breadth * height
     assert np.mean(force[late, 1]) == pytest.approx(buoyancy, rel=0.01)
     assert abs(np.mean(force[late, 0])) < 0.01 * buoyancy
