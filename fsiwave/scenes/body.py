@@ -186,31 +186,29 @@ def start_with_pedal_wave(scene: Scene) -> Scene:
     A pedal tank driven at ω = √(gk) in finite depth is detuned from the free wave by
     1 − √tanh(kh): started from rest it beats with the free mode at that small frequency difference and
     needs tens of periods to settle. Here every fluid particle is moved by the linear viscous pedal
-    solution's displacement at t = 0 and given its velocity (``scene.theory.response``, evaluated at the
-    particle's mean depth), and the bottom starts on its orbit without a ramp, so the transient is only
-    the discretisation's adjustment. Densities keep their still-water values (in the deep-water limit the
-    particle paths are isobars). Raises ValueError for a scene that is not a pedal tank or already has a body.
+    solution's displacement at t = 0 and given its velocity and pressure (``scene.theory.response``, see
+    :func:`fsiwave.scenes.pedal.steady_wave_particles`), and the bottom starts on its orbit without a ramp,
+    so the transient is only the discretisation's adjustment. Raises ValueError for a scene that is not a
+    pedal tank or already has a body.
     """
     config = scene.config
     if config.tank.kind != "pedal" or scene.theory is None or not hasattr(scene.theory, "response"):
         raise ValueError("scene: a pedal-tank scene is needed to start inside the pedal wave")
     if scene_body(scene) is not None:
         raise ValueError("scene: start the wave before attaching the body (the hull carving follows the surface)")
+    from fsiwave.scenes.pedal import steady_wave_particles
+    from fsiwave.sph import sound_speed
+
     response, k = scene.theory.response, float(scene.theory.k)
-    old = scene.particles
-    fluid = np.flatnonzero(old.kind == FLUID)
-    h = config.tank.depth
-    y0 = np.clip(old.pos[fluid, 1], -h, 0.0)
-    phase = np.exp(1j * k * old.pos[fluid, 0])
-    xi_x, xi_y = response.displacement(y0)
-    u, w = response.u(y0), response.v(y0)
-    pos, vel = old.pos.copy(), old.vel.copy()
-    pos[fluid, 0] += np.real(np.asarray(xi_x) * phase)
-    pos[fluid, 1] += np.real(np.asarray(xi_y) * phase)
-    vel[fluid, 0] = np.real(np.asarray(u) * phase)
-    vel[fluid, 1] = np.real(np.asarray(w) * phase)
-    pos[fluid, 0] %= config.tank.length
-    particles = dataclasses.replace(old, pos=pos, vel=vel)
+    h, length = config.tank.depth, config.tank.length
+    particles = steady_wave_particles(scene.particles, response, k, length, float(scene.params.c0))
+    fluid = particles.kind == FLUID
+    # The crests raise the fluid column the solver's Mach check measures; c0 follows (≈ 1 % here) and the
+    # Tait densities are set again at that c0.
+    speed = float(np.max(np.hypot(particles.vel[fluid, 0], particles.vel[fluid, 1])))
+    c0 = max(float(scene.params.c0), sound_speed(h + 2.0 * float(abs(response.eta)), speed, GRAVITY))
+    if c0 != scene.params.c0:
+        particles = steady_wave_particles(scene.particles, response, k, length, c0)
     from fsiwave.motions import Ramp
 
     driven = []
@@ -218,11 +216,6 @@ def start_with_pedal_wave(scene: Scene) -> Scene:
         if hasattr(grp, "ramp") and isinstance(grp.ramp, Ramp):
             grp = dataclasses.replace(grp, ramp=Ramp(0.0))
         driven.append(grp)
-    # The crests raise the fluid column the solver's Mach check measures; c0 follows (≈ 1 % here).
-    from fsiwave.sph import sound_speed
-
-    speed = float(np.max(np.hypot(vel[fluid, 0], vel[fluid, 1])))
-    c0 = max(float(scene.params.c0), sound_speed(h + 2.0 * float(abs(response.eta)), speed, GRAVITY))
     params = dataclasses.replace(scene.params, c0=c0)
     info = dict(scene.info)
     info.update({"warm_start": True, "c0": c0})
