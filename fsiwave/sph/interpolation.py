@@ -11,7 +11,7 @@ import numba
 import numpy as np
 
 from .kernels import kernel_sigma, kernel_w
-from .neighbours import min_image
+from .neighbours import min_image, wrap_cell
 from .state import FLUID
 
 
@@ -41,19 +41,13 @@ def _column_candidates(px, pz, x, kind, cell_start, lo, length, ncell, period, d
     cnt = 0
     s2 = support * support
     for ddx in range(-1, 2):
-        jx = c[0] + ddx
-        if jx < 0 or jx >= nx:
-            if period[0] > 0.0:
-                jx = (jx + nx) % nx
-            else:
-                continue
+        jx = wrap_cell(c[0] + ddx, nx, period[0] > 0.0)
+        if jx < 0:
+            continue
         for ddz in range(-zr, zr + 1):
-            jz = c[2] + ddz
-            if jz < 0 or jz >= nz:
-                if period[2] > 0.0:
-                    jz = (jz + nz) % nz
-                else:
-                    continue
+            jz = wrap_cell(c[2] + ddz, nz, period[2] > 0.0)
+            if jz < 0:
+                continue
             base = (jx * nz + jz) * ny
             for j in range(cell_start[base], cell_start[base + ny]):
                 if kind[j] != FLUID:
@@ -138,19 +132,13 @@ def probe_points(pts, x, v, rho, p, m, kind, cell_start, lo, length, ncell, peri
         y0 = max(c[1] - 1, 0)
         y1 = min(c[1] + 1, ny - 1)
         for ddx in range(-1, 2):
-            jx = c[0] + ddx
-            if jx < 0 or jx >= nx:
-                if period[0] > 0.0:
-                    jx = (jx + nx) % nx
-                else:
-                    continue
+            jx = wrap_cell(c[0] + ddx, nx, period[0] > 0.0)
+            if jx < 0:
+                continue
             for ddz in range(-zr, zr + 1):
-                jz = c[2] + ddz
-                if jz < 0 or jz >= nz:
-                    if period[2] > 0.0:
-                        jz = (jz + nz) % nz
-                    else:
-                        continue
+                jz = wrap_cell(c[2] + ddz, nz, period[2] > 0.0)
+                if jz < 0:
+                    continue
                 base = (jx * nz + jz) * ny
                 for j in range(cell_start[base + y0], cell_start[base + y1 + 1]):
                     if kind[j] != FLUID:

@@ -21,6 +21,17 @@ import numpy as np
 from .state import FLUID
 
 
+@numba.njit(cache=True, inline="always")
+def wrap_cell(j, n, periodic):
+    """Cell index ``j`` on an axis of ``n`` cells, wrapped round a periodic axis (of at least 3 cells, so that
+    no cell is visited twice); -1 for a cell outside a bounded axis."""
+    if 0 <= j < n:
+        return j
+    if periodic and n >= 3:
+        return (j + n) % n
+    return -1
+
+
 class Grid:
     """Uniform cell grid over the simulation domain (cell edge >= neighbour cutoff, m).
 
@@ -140,19 +151,13 @@ def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, n
         y0 = max(iy - 1, 0)
         y1 = min(iy + 1, ny - 1)
         for ddx in range(-1, 2):
-            jx = ix + ddx
-            if jx < 0 or jx >= nx:
-                if period[0] > 0.0 and nx >= 3:
-                    jx = (jx + nx) % nx
-                else:
-                    continue
+            jx = wrap_cell(ix + ddx, nx, period[0] > 0.0)
+            if jx < 0:
+                continue
             for ddz in range(-zr, zr + 1):
-                jz = iz + ddz
-                if jz < 0 or jz >= nz:
-                    if period[2] > 0.0 and nz >= 3:
-                        jz = (jz + nz) % nz
-                    else:
-                        continue
+                jz = wrap_cell(iz + ddz, nz, period[2] > 0.0)
+                if jz < 0:
+                    continue
                 base = (jx * nz + jz) * ny
                 s = cell_start[base + y0]
                 e = cell_start[base + y1 + 1]
