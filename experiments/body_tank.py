@@ -26,18 +26,21 @@ def box_polygon(breadth: float, height: float) -> np.ndarray:
 
 def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | None = None, alpha: float = 0.02,
                delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None,
-               heave_offset: float = 0.0, pitch_offset: float = 0.0, slip: str = "no-slip", **body_kwargs):
+               heave_offset: float = 0.0, pitch_offset: float = 0.0, slip: str = "no-slip", h_factor=None,
+               **body_kwargs):
     """Particles, solver parameters and the body of a periodic still-water tank (SI units).
 
     ``mesh`` and ``body_kwargs`` go to ``body_from_config`` (dim = 2); the body is placed at
     ``x_body`` (default mid-tank) at its equilibrium; fluid particles inside the hull (clearance
     dx/4 from its surface) are removed.  ``heave_offset`` (m) releases the body that far above
-    (negative: below) its equilibrium and ``pitch_offset`` (rad) turns it about G.  Returns (particles, params, body).
+    (negative: below) its equilibrium and ``pitch_offset`` (rad) turns it about G; ``h_factor`` (h / dx) None
+    keeps the library's smoothing length.  Returns (particles, params, body).
     """
+    smoothing = {} if h_factor is None else {"h_factor": float(h_factor)}
     x_body = length / 2 if x_body is None else x_body
     c0 = sound_speed(depth, 0.0, G)
     params_probe = SPHParams(dim=2, dx=dx, c0=c0, gravity=(0.0, -G), domain_min=(0.0, -depth - 1.0),
-                             domain_max=(length, headroom), periodic=(True, False))
+                             domain_max=(length, headroom), periodic=(True, False), **smoothing)
     layers = params_probe.wall_layers
     body = body_from_config(mesh, x=x_body, dofs=dofs, dim=2, dx=dx, rho0=RHO0, g=G, n_layers=layers,
                             tank=((0.0, -depth + dx), (length, headroom)), **body_kwargs)
@@ -57,21 +60,23 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     body.place_indices(fluid.n + bottom.n)
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
                        domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
-                       periodic=(True, False), threads=threads, slip=slip)
+                       periodic=(True, False), threads=threads, slip=slip, **smoothing)
     return particles, params, body
 
 
 def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alpha: float = 0.02,
-                   delta: float = 0.1, headroom: float = 0.3, threads=None):
+                   delta: float = 0.1, headroom: float = 0.3, threads=None, h_factor=None):
     """A periodic still-water tank with a fixed (all DOFs held) body whose polygon centroid-frame
-    origin is put at ``centre`` (x, y) (m). Returns (particles, params, body)."""
+    origin is put at ``centre`` (x, y) (m); ``h_factor`` as for :func:`still_tank`. Returns (particles, params, body)."""
     from fsiwave.bodies import RigidBody, sample_polygon
 
     c0 = sound_speed(depth, 0.0, G)
+    smoothing = {} if h_factor is None else {"h_factor": float(h_factor)}
+    probe = SPHParams(dim=2, dx=dx, c0=c0, domain_min=(0.0, -depth - 1.0), domain_max=(length, headroom), **smoothing)
+    layers = probe.wall_layers
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
-                       domain_min=(0.0, -depth - 4 * dx), domain_max=(length, headroom), periodic=(True, False),
-                       threads=threads)
-    layers = params.wall_layers
+                       domain_min=(0.0, -depth - (layers + 1) * dx), domain_max=(length, headroom),
+                       periodic=(True, False), threads=threads, **smoothing)
     poly = np.asarray(polygon, dtype=float)
     layout = sample_polygon(poly, dx, layers)
     body = RigidBody(layout, cog=np.zeros(2), mass=1.0, inertia=np.eye(3), position=centre, dim=2, dofs=(),
@@ -86,6 +91,21 @@ def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alph
     particles = Particles.concatenate([fluid, bottom, body.particles()])
     body.place_indices(fluid.n + bottom.n)
     return particles, params, body
+
+
+def options(argv):
+    """Split ``--dx DX`` and ``--h-factor H`` off a script's arguments: ((dx m, h_factor or None, file-name
+    suffix), remaining arguments); dx defaults to 0.02 m and the suffix is empty when neither is given."""
+    argv = list(argv)
+    values = {"--dx": None, "--h-factor": None}
+    for flag in values:
+        if flag in argv:
+            k = argv.index(flag)
+            values[flag] = float(argv[k + 1])
+            del argv[k:k + 2]
+    dx, h_factor = values["--dx"] or 0.02, values["--h-factor"]
+    suffix = "" if values["--dx"] is None and h_factor is None else f"_dx{dx:g}_h{h_factor or SPHParams.h_factor:g}"
+    return (dx, h_factor, suffix), argv
 
 
 def run(particles, params, body, t_end: float, every: int = 10):

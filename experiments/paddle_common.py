@@ -22,9 +22,11 @@ RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
 def paddle_toml(paddle="piston", depth=0.24, wavelength=1.0, amplitude=0.02, dx=0.01, length=3.0,
                 absorber="damping", absorber_length=0.0, slope=0.1, strength=0.0, periods=7.0, ramp=1.5,
-                fit=2.0, probes=(), hinge=0.0, alpha=0.01, out="run.h5") -> str:
-    """TOML text of a 2D paddle tank (SI units; see docs/paddle.md for the keys)."""
+                fit=2.0, probes=(), hinge=0.0, alpha=0.01, out="run.h5", h_factor=None) -> str:
+    """TOML text of a 2D paddle tank (SI units; see docs/paddle.md for the keys); ``h_factor`` None keeps
+    the library's smoothing length."""
     probes = ", ".join(f"{x:.6g}" for x in probes)
+    smoothing = "" if h_factor is None else f"\nh_factor = {h_factor!r}"
     return f"""
 [tank]
 kind = "paddle"
@@ -37,7 +39,7 @@ amplitude = {amplitude!r}
 ramp_periods = {ramp!r}
 [sph]
 dx = {dx!r}
-alpha = {alpha!r}
+alpha = {alpha!r}{smoothing}
 threads = 1
 [paddle]
 type = "{paddle}"

@@ -4,9 +4,10 @@ References: a body released at its equilibrium stays there (hydrostatic balance)
 a fixed submerged body feels the time-averaged vertical force ρ g V (Archimedes);
 the solver's call order drives the body's kick-drift-kick consistently.
 
-The runs are short (0.5-0.6 s): in longer still-water runs the fluid lattice rearranges at
-about 0.6-0.8 s (fluid kinetic energy jumps from ~0.002 to ~0.2 J/m, also without a body),
-after which a free box lists by 1-2 degrees; see docs/bodies.md for the long-run numbers.
+At the library's default h = 1.3 dx the runs must be short (0.5-0.6 s): in longer still-water runs the
+fluid lattice rearranges at about 0.6-0.8 s (fluid kinetic energy jumps from ~0.002 to ~0.2 J/m, also
+without a body), after which a free box lists by 1-2 degrees. At h = 2 dx the lattice stays still, so the
+equilibrium is also checked over 3 s there; see docs/bodies.md for the long-run numbers.
 """
 
 import pathlib
@@ -39,13 +40,14 @@ def test_box_released_at_equilibrium_stays_there():
     assert np.mean(force[late, 1]) == pytest.approx(body.mass * 9.81, rel=0.02)
 
 
-@pytest.mark.xfail(strict=True, reason="measured +1.5 % above rho g V (averaged over 0.5-1.0 s) at dx = 0.02 m, "
-                   "box 10 x 5 spacings, h = 1.3 dx (+1.1 to +1.2 % at h = 2 dx): the 1 % target is not met at this "
-                   "resolution; over 0.2-0.5 s alone the mean happens to fall within 1 %")
 def test_archimedes_on_a_fixed_submerged_box():
+    """At h = 2 dx and dx = 0.01 m (box 20 x 10 spacings, thicker than two kernel supports). At dx = 0.02 m the
+    box is 5 spacings thick: at h = 2 dx its inner particles see the fluid on both sides (+8 %), at
+    h = 1.3 dx the collapsing lattice gives +1.5 % (experiments/body_archimedes.py, docs/bodies.md)."""
     breadth, height = 0.2, 0.1
     poly = box_polygon(breadth, height) - np.array([0.0, height / 2])
-    particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=DX, length=1.2, depth=0.3)
+    particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=0.01, length=1.2, depth=0.3,
+                                             h_factor=2.0)
     # averaged over 0.5-1.0 s, after the start-up pressure waves have died down
     t, motion, force, solver = run(particles, params, body, 1.0, every=5)
     late = t > 0.5
@@ -53,3 +55,14 @@ def test_archimedes_on_a_fixed_submerged_box():
     assert np.mean(force[late, 1]) == pytest.approx(buoyancy, rel=0.01)
     assert abs(np.mean(force[late, 0])) < 0.01 * buoyancy
     np.testing.assert_allclose(motion[:, :2], [[0.6, -0.15]] * len(t), atol=1e-15)
+
+
+def test_box_stays_at_equilibrium_for_3_s_at_h_2dx():
+    draft = 0.1
+    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=0.3, draft=draft,
+                                         cog=(0.0, 0.06), dofs=("heave", "pitch"), h_factor=2.0)
+    t, motion, force, solver = run(particles, params, body, 3.0, every=20)
+    heave = motion[:, 1] - body.hydrostatics.cog_position[1]
+    assert np.max(np.abs(heave)) < 0.01 * draft
+    assert np.max(np.degrees(np.abs(motion[:, 4]))) < 0.2
+    assert np.mean(force[t > 0.2, 1]) == pytest.approx(body.mass * 9.81, rel=0.01)

@@ -1,0 +1,84 @@
+"""Acceptance run of the paddle tank at h_sml = 2 dx: generated amplitude one to two wavelengths from a
+piston and a bottom-hinged flap against Biésel's transfer function at kh = 0.7, 1.5 and 3.
+
+Depth 0.24 m in every case, 6 periods (1 period ramp, fit over the last 1.5 with three harmonics), a
+damping zone over the last 0.6 λ of a 2.6 λ fluid, probes every 0.05 λ in the first wavelength and every
+0.1 λ from 1 to 2 λ. Cases (H = 2a):
+
+* kh = 1.51: λ = 1 m, H = 75 mm (H/λ = 0.075, 59 % of the breaking limit), dx = 7.5 mm (H/dx = 10).
+* kh = 3.0: λ = 0.503 m, H = 36 mm (H/λ = 0.072, 51 %), dx = 3.58 mm (H/dx = 10, 67 spacings over the depth).
+* kh = 0.7: λ = 2.15 m, H = 48 mm (H/λ = 0.022, 26 %), dx = 9.6 mm (H/dx = 5 only: H/dx = 10 would need
+  58 000 particles and 63 000 steps, about 75 min per run on one core).
+
+Writes results/paddle_acceptance.csv (one row per paddle and kh) and the run files.
+Run: ``python experiments/paddle_acceptance.py [piston|flap] [0.7|1.5|3]`` (both paddles and all kh by
+default, in turn; several processes can split the list).
+"""
+
+from __future__ import annotations
+
+import csv
+import fcntl
+import math
+import sys
+
+import numpy as np
+
+from paddle_common import RESULTS, decay_fit, paddle_toml, run_text
+
+DEPTH, H_FACTOR, PERIODS = 0.24, 2.0, 6.0
+# kh -> (wavelength m, wave height H m, spacings over the depth)
+CASES = {"0.7": (2 * math.pi * DEPTH / 0.7, 0.048, 25), "1.5": (1.0, 0.075, 32), "3": (2 * math.pi * DEPTH / 3.0, 0.036, 67)}
+FIELDS = ["paddle", "kh", "wavelength", "wave_height", "dx", "wave_height_over_dx", "stroke", "biesel_amplitude",
+          "mean_1_2_over_biesel", "min_1_2_over_biesel", "max_1_2_over_biesel", "extrapolated_x0_over_biesel",
+          "decay_per_wavelength", "particles", "steps", "wall_seconds"]
+
+
+def run_case(paddle: str, key: str) -> dict:
+    wavelength, height, n_depth = CASES[key]
+    dx = DEPTH / n_depth
+    probes = np.concatenate([np.arange(0.1, 1.0, 0.05), np.arange(1.0, 2.0001, 0.1)]) * wavelength
+    text = paddle_toml(paddle, DEPTH, wavelength, height / 2, dx, 2.6 * wavelength, "damping", 0.6 * wavelength,
+                       periods=PERIODS, ramp=1.0, fit=1.5, probes=probes, h_factor=H_FACTOR)
+    scene, result, wall = run_text(text, f"paddle_acceptance_{paddle}_kh{key}")
+    x, amp = np.asarray(result.probes_x), np.asarray(result.amplitude)
+    design = scene.theory
+    ratio = amp[(x >= wavelength - 1e-9) & (x <= 2 * wavelength + 1e-9)] / design.amplitude
+    a0, delta = decay_fit(x, amp, 0.5 * wavelength, 2.0 * wavelength)
+    row = dict(paddle=paddle, kh=design.k * DEPTH, wavelength=wavelength, wave_height=height, dx=dx,
+               wave_height_over_dx=height / dx, stroke=design.stroke, biesel_amplitude=design.amplitude,
+               mean_1_2_over_biesel=float(ratio.mean()), min_1_2_over_biesel=float(ratio.min()),
+               max_1_2_over_biesel=float(ratio.max()), extrapolated_x0_over_biesel=a0 / design.amplitude,
+               decay_per_wavelength=1 - math.exp(-delta * wavelength), particles=result.particles,
+               steps=result.steps, wall_seconds=wall)
+    print({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()}, flush=True)
+    return row
+
+
+def record(row: dict):
+    """Add (or replace) the row of one paddle and kh in results/paddle_acceptance.csv."""
+    path = RESULTS / "paddle_acceptance.csv"
+    with open(RESULTS / ".paddle_acceptance.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # processes running other cases share the file
+        _merge(path, row)
+
+
+def _merge(path, row):
+    rows = list(csv.DictReader(open(path))) if path.exists() else []
+    rows = [r for r in rows if not (r["paddle"] == row["paddle"] and abs(float(r["kh"]) - row["kh"]) < 1e-6)]
+    rows.append({k: row[k] for k in FIELDS})
+    rows.sort(key=lambda r: (r["paddle"], float(r["kh"])))
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=FIELDS)
+        w.writeheader()
+        w.writerows(rows)
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    paddles = [a for a in args if a in ("piston", "flap")] or ["piston", "flap"]
+    keys = [a for a in args if a in CASES] or list(CASES)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    for key in keys:
+        for paddle in paddles:
+            record(run_case(paddle, key))
