@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import pathlib
 import tomllib
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,6 +122,20 @@ def _inertia(mass, radii, default_tensor):
         if name in radii:
             inertia[axis, axis] = mass * radii[name] ** 2
     return inertia
+
+
+def _warn_if_thin(outline, dx: float, h_over_dx: float):
+    """Warn when the hull's smallest bounding-box extent is under two kernel supports (2 x 2h): its inner
+    boundary particles then see the fluid on both sides, and the wall pressure they take from it (so the
+    force on the body) is wrong — measured +8 % on a fixed submerged box five spacings thick at h = 2 dx,
+    +0.4 % once it is ten spacings thick (docs/bodies.md)."""
+    extents = np.ptp(np.asarray(outline, dtype=float), axis=0) if isinstance(outline, np.ndarray) else outline.extents
+    thickness = float(np.min(extents))
+    support = 2.0 * h_over_dx * dx
+    if thickness < 2.0 * support:
+        warnings.warn(f"body: the hull is {thickness / dx:.1f} particle spacings thick, less than two kernel "
+                      f"supports ({2 * support / dx:.1f} spacings at h = {h_over_dx:g} dx): the fluid force on it "
+                      f"will be wrong; refine sph.dx to at most {thickness / (4 * h_over_dx):.4g} m", stacklevel=3)
 
 
 def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs=("heave", "pitch"), spring=None,
@@ -238,6 +253,7 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
         layout = sample_polygon(polygon, dx, n_layers or default_layers(dx, h_over_dx))
         default_inertia = np.diag([0.0, 0.0, 1.0]) * _polygon_polar_inertia(polygon, mass, cog3[:2])
         outline = polygon
+    _warn_if_thin(outline, dx, h_over_dx)
 
     inertia = _inertia(mass, radii_of_gyration, default_inertia)
     position = eq.cog_position + np.array([x, 0.0, z if dim == 3 else 0.0])
