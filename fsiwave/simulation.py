@@ -74,7 +74,8 @@ class RunResult:
             f"target amplitude   {self.target_amplitude * 1e3:9.3f} mm",
             f"theory amplitude   {self.theory_amplitude * 1e3:9.3f} mm  (linear pedal theory with the SPH viscosity)",
             f"measured amplitude {self.mean_amplitude * 1e3:9.3f} mm  (mean of {self.amplitude.size} probes, "
-            f"{err:+.1f} % vs theory, spread {self.probe_spread * 100:.1f} %)",
+            + (f"{err:+.1f} % vs theory, spread {self.probe_spread * 100:.1f} %)" if self.theory_amplitude
+               else "still water: the residual motion)"),
             f"particles {self.particles}, steps {self.steps}, wall time {self.wall_seconds:.1f} s, "
             f"{self.particle_steps_per_second:.3g} particle-steps/s",
         ]

@@ -77,6 +77,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         body = body_from_config(cb.mesh, mass=cb.mass if cb.mass > 0 else None,
                                 draft=None if cb.mass > 0 else cb.draft, cog=tuple(cb.cog) or None, x=cb.x,
                                 dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=RHO0,
+                                z=0.5 * config.tank.width if dim == 3 else 0.0,  # 3D: on the tank's centreline
                                 n_layers=layers, h_over_dx=config.sph.h_factor, g=GRAVITY, group=group,
                                 tank=((float(params.domain_min[0]), -h + dx) + ((0.0,) if dim == 3 else ()),
                                       (x_hi, math.inf) + ((config.tank.width,) if dim == 3 else ())))

@@ -389,10 +389,10 @@ def validate(config: Config) -> Config:
     """
     _choices(config)
     tank, wave, sph, run, out = config.tank, config.wave, config.sph, config.run, config.output
-    _positive(config, "tank.depth", "tank.length", "wave.wavelength", "wave.amplitude", "wave.segments",
+    _positive(config, "tank.depth", "tank.length", "wave.wavelength", "wave.segments",
               "sph.dx", "sph.h_factor", "sph.cfl", "run.periods", "output.fit_periods",
               "output.profile_points", "beach.slope", "paddle.thickness_layers")
-    _non_negative(config, "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
+    _non_negative(config, "wave.amplitude", "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
                   "sph.delta", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
                   "output.sample_dt", "output.snapshot_every", "paddle.stroke", "wave.pedal_diameter", "beach.length",
                   "beach.strength", "body.mass", "body.draft", "sweep.steepness")

@@ -122,9 +122,11 @@ def paddle_design(paddle: str, depth: float, wavelength: float, amplitude: float
             raise ConfigError(f"paddle.stroke: a stroke of {stroke:g} m makes a wave of height H = {wave_height:.4g} m, "
                               f"H/λ = {wave_height / wavelength:.4g} above the breaking limit 0.14 tanh(kh) = {limit:.4g}")
         key = "paddle.stroke"
+    elif amplitude == 0:
+        key = "wave.amplitude"  # still water: the paddle stays at rest
     else:
         if not amplitude > 0:
-            raise ConfigError(f"wave.amplitude: must be > 0, got {amplitude:g}")
+            raise ConfigError(f"wave.amplitude: must be >= 0, got {amplitude:g}")
         if 2 * amplitude / wavelength > limit:
             raise ConfigError(f"wave.amplitude: wave height H/λ = {2 * amplitude / wavelength:.4g} exceeds the "
                               f"breaking limit 0.14 tanh(kh) = {limit:.4g}")

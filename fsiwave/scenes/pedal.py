@@ -95,9 +95,11 @@ def build(config: Config) -> Scene:
     column = h + (2.0 * wave.amplitude + dx if wave.start == "steady" else 0.0)
     c0 = sph.c0 if sph.c0 > 0 else sound_speed(column, u_max, GRAVITY)
     nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
+    still = wave.amplitude == 0 and wave.pedal_diameter == 0
     try:
-        design = pedal_design(h, wave.wavelength, wave.amplitude, omega=drive_frequency(config), nu=nu,
-                              mode=wave.mode, g=GRAVITY)
+        # Still water (amplitude 0): the design at a nominal amplitude fixes ω; the orbit is then zero.
+        design = pedal_design(h, wave.wavelength, wave.amplitude if not still else 1e-3 * h, omega=drive_frequency(config),
+                              nu=nu, mode=wave.mode, g=GRAVITY)
     except ValueError as exc:  # e.g. an inviscid free-wave design, resonant and unbounded
         raise ConfigError(f"wave.mode: {exc}") from None
     omega = float(design.omega)
@@ -109,9 +111,9 @@ def build(config: Config) -> Scene:
                              wavelength=wave.wavelength, amplitude=float(abs(response.eta)), nu=nu, mode=wave.mode,
                              response=response)
     period = 2 * math.pi / omega
-    theory_amplitude = float(abs(design.response.eta))
+    theory_amplitude = 0.0 if still else float(abs(design.response.eta))
     target_amplitude = theory_amplitude if wave.pedal_diameter > 0 else wave.amplitude
-    x_b, y_b = complex(design.x_b), complex(design.y_b)
+    x_b, y_b = (0j, 0j) if still else (complex(design.x_b), complex(design.y_b))
 
     support = 2.0 * smoothing
     layers = int(math.ceil(support / dx - 1e-9))
@@ -141,7 +143,7 @@ def build(config: Config) -> Scene:
     bottom_indices = np.flatnonzero(particles.kind == MOVING)
 
     plate = wave.wavelength / wave.segments if wave.bottom == "segments" else 0.0
-    steady = wave.start == "steady"
+    steady = wave.start == "steady" and not still
     motion = PedalBottom(indices=bottom_indices, reference_pos=particles.pos[bottom_indices].copy(),
                          x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
                          ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate)
