@@ -10,9 +10,12 @@ damping zone over the last 0.6 λ of a 2.6 λ fluid, probes every 0.05 λ in the
 * kh = 0.7: λ = 2.15 m, H = 48 mm (H/λ = 0.022, 26 %), dx = 9.6 mm (H/dx = 5 only: H/dx = 10 would need
   58 000 particles and 63 000 steps, about 75 min per run on one core).
 
-Writes results/paddle_acceptance.csv (one row per paddle and kh) and the run files.
-Run: ``python experiments/paddle_acceptance.py [piston|flap] [0.7|1.5|3]`` (both paddles and all kh by
-default, in turn; several processes can split the list).
+The artificial viscosity α (``--alpha``, default the library's 0.01) sets the loss along the tank: its
+ν = α h c₀/8 damps a free wave by about 2νk²/c_g per metre (2.8 % per wavelength at kh = 1.5, 5 % at kh = 3
+for α = 0.01), which is what the SPH wave loses.
+Writes results/paddle_acceptance.csv (one row per paddle, kh and α) and the run files.
+Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3]`` (both paddles and all
+kh by default, in turn; several processes can split the list).
 """
 
 from __future__ import annotations
@@ -29,23 +32,23 @@ from paddle_common import RESULTS, decay_fit, paddle_toml, run_text
 DEPTH, H_FACTOR, PERIODS = 0.24, 2.0, 6.0
 # kh -> (wavelength m, wave height H m, spacings over the depth)
 CASES = {"0.7": (2 * math.pi * DEPTH / 0.7, 0.048, 25), "1.5": (1.0, 0.075, 32), "3": (2 * math.pi * DEPTH / 3.0, 0.036, 67)}
-FIELDS = ["paddle", "kh", "wavelength", "wave_height", "dx", "wave_height_over_dx", "stroke", "biesel_amplitude",
+FIELDS = ["paddle", "kh", "alpha", "wavelength", "wave_height", "dx", "wave_height_over_dx", "stroke", "biesel_amplitude",
           "mean_1_2_over_biesel", "min_1_2_over_biesel", "max_1_2_over_biesel", "extrapolated_x0_over_biesel",
           "decay_per_wavelength", "particles", "steps", "wall_seconds"]
 
 
-def run_case(paddle: str, key: str) -> dict:
+def run_case(paddle: str, key: str, alpha: float = 0.01) -> dict:
     wavelength, height, n_depth = CASES[key]
     dx = DEPTH / n_depth
     probes = np.concatenate([np.arange(0.1, 1.0, 0.05), np.arange(1.0, 2.0001, 0.1)]) * wavelength
     text = paddle_toml(paddle, DEPTH, wavelength, height / 2, dx, 2.6 * wavelength, "damping", 0.6 * wavelength,
-                       periods=PERIODS, ramp=1.0, fit=1.5, probes=probes, h_factor=H_FACTOR)
-    scene, result, wall = run_text(text, f"paddle_acceptance_{paddle}_kh{key}")
+                       periods=PERIODS, ramp=1.0, fit=1.5, probes=probes, h_factor=H_FACTOR, alpha=alpha)
+    scene, result, wall = run_text(text, f"paddle_acceptance_{paddle}_kh{key}_alpha{alpha:g}")
     x, amp = np.asarray(result.probes_x), np.asarray(result.amplitude)
     design = scene.theory
     ratio = amp[(x >= wavelength - 1e-9) & (x <= 2 * wavelength + 1e-9)] / design.amplitude
     a0, delta = decay_fit(x, amp, 0.5 * wavelength, 2.0 * wavelength)
-    row = dict(paddle=paddle, kh=design.k * DEPTH, wavelength=wavelength, wave_height=height, dx=dx,
+    row = dict(paddle=paddle, kh=design.k * DEPTH, alpha=alpha, wavelength=wavelength, wave_height=height, dx=dx,
                wave_height_over_dx=height / dx, stroke=design.stroke, biesel_amplitude=design.amplitude,
                mean_1_2_over_biesel=float(ratio.mean()), min_1_2_over_biesel=float(ratio.min()),
                max_1_2_over_biesel=float(ratio.max()), extrapolated_x0_over_biesel=a0 / design.amplitude,
@@ -65,9 +68,10 @@ def record(row: dict):
 
 def _merge(path, row):
     rows = list(csv.DictReader(open(path))) if path.exists() else []
-    rows = [r for r in rows if not (r["paddle"] == row["paddle"] and abs(float(r["kh"]) - row["kh"]) < 1e-6)]
+    rows = [r for r in rows if not (r["paddle"] == row["paddle"] and abs(float(r["kh"]) - row["kh"]) < 1e-6
+                                    and float(r["alpha"]) == row["alpha"])]
     rows.append({k: row[k] for k in FIELDS})
-    rows.sort(key=lambda r: (r["paddle"], float(r["kh"])))
+    rows.sort(key=lambda r: (r["paddle"], float(r["kh"]), float(r["alpha"])))
     with open(path, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=FIELDS)
         w.writeheader()
@@ -76,9 +80,14 @@ def _merge(path, row):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
+    alpha = 0.01
+    if "--alpha" in args:
+        k = args.index("--alpha")
+        alpha = float(args[k + 1])
+        del args[k:k + 2]
     paddles = [a for a in args if a in ("piston", "flap")] or ["piston", "flap"]
     keys = [a for a in args if a in CASES] or list(CASES)
     RESULTS.mkdir(parents=True, exist_ok=True)
     for key in keys:
         for paddle in paddles:
-            record(run_case(paddle, key))
+            record(run_case(paddle, key, alpha))

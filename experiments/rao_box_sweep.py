@@ -13,8 +13,10 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 ``results/rao_box.png`` (RAO against λ/L) and ``results/rao_box_table.md`` (accuracy and cost per point:
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
-Run: ``cd experiments && python rao_box_sweep.py [--run]`` (``--run`` computes missing points, with
-2 local workers; without it only the stored points are collected).
+Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant h2|h2_dx01]`` (``--run`` computes
+missing points, with 2 local workers; without it only the stored points are collected; a variant runs
+the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5) or 0.01 m (λ/L = 3, pedal only) and writes
+``rao_box_<variant>.csv/.png/_table.md``).
 """
 
 from __future__ import annotations
@@ -31,6 +33,17 @@ HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 HULL = HERE / "hulls_rao" / "box_030.stl"
 SWEEPS = {"pedal": (RESULTS / "rao_box", []), "paddle": (RESULTS / "rao_box_paddle", ["sweep.wavelengths=[0.9, 1.2]"])}
+# Variants (--variant NAME): other scheme settings, their points in results/rao_box[_paddle]_NAME
+VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            "h2_dx01": ["sph.h_factor=2.0", "sph.dx=0.01", "sweep.wavelengths=[0.9]"]}
+VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx"}
+
+
+def use_variant(name: str):
+    """Point SWEEPS at the folders of variant ``name`` (its pedal points; paddle points where given)."""
+    extra = VARIANTS[name]
+    SWEEPS["pedal"] = (RESULTS / f"rao_box_{name}", extra)
+    SWEEPS["paddle"] = (RESULTS / f"rao_box_paddle_{name}", extra[:-1] + ["sweep.wavelengths=[0.9, 1.2]"])
 BODY_LENGTH = 0.3
 
 
@@ -43,10 +56,11 @@ def ensure_hull():
         box_mesh(0.3, 0.12, 0.16).export(HULL)
 
 
-def run_sweeps():
+def run_sweeps(methods=("pedal", "paddle")):
     from fsiwave.cli import main
 
-    for method, (out, overrides) in SWEEPS.items():
+    for method in methods:
+        out, overrides = SWEEPS[method]
         args = ["rao", "--config", str(HERE / "rao_box.toml"), "--out", str(out), "--method", method,
                 "--workers", "2", "--quiet"]
         for o in overrides:
@@ -63,7 +77,7 @@ def collect():
 
     rows = []
     for method, (out, _) in SWEEPS.items():
-        for path in sorted((out / "points").glob("*.json")):
+        for path in sorted((out / "points").glob("*.json")) if (out / "points").exists() else []:
             record = out / "records" / f"{path.stem}.npz"
             if record.exists():
                 with np.load(record) as data:
@@ -84,8 +98,12 @@ def main():
 
     os.chdir(HERE)
     ensure_hull()
+    variant = sys.argv[sys.argv.index("--variant") + 1] if "--variant" in sys.argv else ""
+    if variant:
+        use_variant(variant)
+    tag = f"_{variant}" if variant else ""
     if "--run" in sys.argv:
-        run_sweeps()
+        run_sweeps(("pedal",) if variant == "h2_dx01" else ("pedal", "paddle"))
     rows = collect()
     if not rows:
         raise SystemExit("no RAO points stored yet: run with --run")
@@ -126,9 +144,9 @@ def main():
     table.sort(key=lambda t: (t["method"] != "pedal", t["lambda_over_L"]))
     rows.sort(key=lambda r: (r["method"] != "pedal", r["wavelength"]))
     points = [RAOPoint(**{c: r[c] for c in CSV_COLUMNS}) for r in rows] + reference
-    write_rao_csv(RESULTS / "rao_box.csv", points)
-    plot_rao(points, BODY_LENGTH, path=RESULTS / "rao_box.png", reference_methods=("bem2d", "bem2d-pedal"),
-             title="2D box barge, h = 0.3 m, dx = 0.02 m, ka = 0.047")
+    write_rao_csv(RESULTS / f"rao_box{tag}.csv", points)
+    plot_rao(points, BODY_LENGTH, path=RESULTS / f"rao_box{tag}.png", reference_methods=("bem2d", "bem2d-pedal"),
+             title=f"2D box barge, water 0.3 m deep, {VARIANT_TITLES[variant]}, ka = 0.047")
     header = ["method", "λ/L", "T (s)", "heave", "ref", "err %", "Δφ (°)", "pitch", "ref", "err %", "Δφ (°)",
               "a_inc (mm)", "a_inc vs target %", "returned %", "fit resid.", "steady", "particles",
               "particle-steps", "wall (s)"]
@@ -154,7 +172,7 @@ def main():
                 cells.append(f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}")
         lines.append("| " + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
-    (RESULTS / "rao_box_table.md").write_text(text)
+    (RESULTS / f"rao_box{tag}_table.md").write_text(text)
     print(text)
 
 
