@@ -66,3 +66,24 @@ def test_box_stays_at_equilibrium_for_3_s_at_h_2dx():
     assert np.max(np.abs(heave)) < 0.01 * draft
     assert np.max(np.degrees(np.abs(motion[:, 4]))) < 0.2
     assert np.mean(force[t > 0.2, 1]) == pytest.approx(body.mass * 9.81, rel=0.01)
+
+
+def test_heave_free_decay_period_matches_linear_theory():
+    """A box released 20 % too deep (h = 2 dx, dx = 0.02 m, 6 m tank so that the start-up waves do not come
+    back round the periodic tank during the first cycle and a half): the zero crossings give the damped
+    period of the linear heave equation with bem2d's added mass and damping within 5 % (measured −0.8 %),
+    and the motion decays (experiments/body_heave_decay.py)."""
+    from body_heave_decay import BEAM, DEPTH, DRAFT, HEIGHT, linear_estimate, measured_period
+
+    particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=DX, length=6.0, depth=DEPTH, draft=DRAFT,
+                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=-0.2 * DRAFT,
+                                         h_factor=2.0)
+    t, motion, force, solver = run(particles, params, body, 1.35, every=5)
+    y = motion[:, 1] - body.hydrostatics.cog_position[1]
+    period, crossings = measured_period(t, y)
+    assert len(crossings) == 3  # up, down, up within 1.35 s
+    assert period == pytest.approx(linear_estimate()["period_d"], rel=0.05)
+    # each half-cycle's extreme is smaller than the one before, starting from the 20 % release offset
+    first = np.abs(y[(t > crossings[0]) & (t < crossings[1])]).max()
+    second = np.abs(y[(t > crossings[1]) & (t < crossings[2])]).max()
+    assert second < first < 0.2 * DRAFT
