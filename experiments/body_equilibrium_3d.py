@@ -1,0 +1,84 @@
+"""A 3D box released at its equilibrium in still water stays there (the 3D half of the still-water check).
+
+Box 0.32 m long, 0.2 m wide, 0.2 m high (``box_mesh``), draft 0.1 m, G 0.05 m above the keel (GM_T =
+0.033 m), heave, roll and pitch free, on the centreline of a 3D pedal tank with its bottom at rest
+(``wave.amplitude = 0``): 1.0 m long, 0.5 m wide, both horizontal axes periodic, 0.3 m deep, dx = 25 mm,
+h = 2 dx (the box is 8 spacings wide and high: two kernel supports), 4 periods of the 1 m wave (3.2 s).
+Targets as in 2D: heave drift below 1 % of the draft, roll and pitch below 0.2°. Writes
+results/body_equilibrium_3d.json and the run file. Run: ``python experiments/body_equilibrium_3d.py [periods]``.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+from fsiwave.bodies.hullforms import box_mesh
+from fsiwave.scenes import build_scene, load_config
+from fsiwave.simulation import Simulation
+
+HERE = pathlib.Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+MESH = HERE / "hulls_rao" / "box_3d_032.stl"
+DRAFT = 0.1
+
+SCENE = """
+[tank]
+kind = "pedal"
+dim = 3
+depth = 0.3
+length = 1.0
+width = 0.5
+sides = "periodic"
+[wave]
+wavelength = 1.0
+amplitude = 0.0
+ramp_periods = 0.0
+[sph]
+dx = 0.025
+h_factor = 2.0
+threads = 1
+[run]
+periods = {periods}
+[body]
+mesh = "{mesh}"
+draft = 0.1
+x = 0.5
+cog = [0.0, 0.05, 0.0]
+dofs = ["heave", "roll", "pitch"]
+[output]
+probes_x = [0.25, 0.75]
+fit_periods = 1.0
+"""
+
+
+def main(periods: float = 4.0):
+    if not MESH.exists():
+        MESH.parent.mkdir(parents=True, exist_ok=True)
+        box_mesh(0.32, 0.2, 0.2).export(MESH)
+    scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix())))
+    body = scene.driven[-1]
+    y0 = float(body.x[1])
+    start = time.perf_counter()
+    RESULTS.mkdir(exist_ok=True)
+    result = Simulation(scene, out_path=RESULTS / "body_equilibrium_3d.h5", progress=False).run()
+    wall = time.perf_counter() - start
+    data = body.recorder.arrays()
+    t, motion = data["time"], data["motion"]
+    heave = motion[:, 1] - y0
+    summary = {"periods": periods, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
+               "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave)) / DRAFT),
+               "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[:, 3])))),
+               "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[:, 4])))),
+               "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / (body.mass * 9.81)),
+               "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]}
+    (RESULTS / "body_equilibrium_3d.json").write_text(json.dumps(summary, indent=1))
+    print({k: v for k, v in summary.items() if k != "heave_series"})
+
+
+if __name__ == "__main__":
+    main(*(float(a) for a in sys.argv[1:2]))
