@@ -150,11 +150,11 @@ def test_bad_paddle_input_is_refused_naming_the_key(overrides, key):
         _scene(*overrides)
 
 
-def _reduced_run(paddle):
+def _reduced_run(paddle, *extra):
     from fsiwave.simulation import Simulation
 
     scene = _scene(f"paddle.type={paddle}", "run.periods=5.0", "wave.ramp_periods=1.0", "output.fit_periods=1.5",
-                   "output.probes_x=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2]")
+                   "output.probes_x=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2]", *extra)
     return scene, Simulation(scene, write=False, progress=False).run()
 
 
@@ -176,3 +176,14 @@ def test_reduced_tank_piston_and_flap_make_the_biesel_wave():
     for result in (piston, flap):
         assert np.mean(result.amplitude[near]) == pytest.approx(0.025, rel=0.20)
         assert np.all(np.isfinite(result.amplitude))
+
+
+def test_reduced_tank_at_h_2dx_makes_the_biesel_wave_more_closely():
+    """The same reduced tank at h = 2 dx (the smoothing length recommended for paddle tanks, docs/paddle.md):
+    the wave 0.3-0.5 λ from the paddle measured 0.94 of Biésel for both paddles (0.86 at 1.3 dx), and
+    within 10 % is required; the decay along 0.3-1.2 λ stays under 10 % (measured 5-6 %)."""
+    for paddle in ("piston", "flap"):
+        scene, result = _reduced_run(paddle, "sph.h_factor=2.0")
+        near = (result.probes_x >= 0.3) & (result.probes_x <= 0.5)
+        assert np.mean(result.amplitude[near]) == pytest.approx(scene.theory_amplitude, rel=0.10)
+        assert result.amplitude[-1] > 0.9 * result.amplitude[0]
