@@ -15,7 +15,7 @@ The artificial viscosity α (``--alpha``, default the library's 0.01) sets the l
 for α = 0.01), which is what the SPH wave loses.
 Writes results/paddle_acceptance.csv (one row per paddle, kh and α) and the run files.
 Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3]`` (both paddles and all
-kh by default, in turn; several processes can split the list).
+kh by default, in turn; several processes can split the list); ``... table`` prints the CSV as Markdown.
 """
 
 from __future__ import annotations
@@ -78,8 +78,26 @@ def _merge(path, row):
         w.writerows(rows)
 
 
+def markdown_table() -> str:
+    """The rows of results/paddle_acceptance.csv as a Markdown table."""
+    rows = list(csv.DictReader(open(RESULTS / "paddle_acceptance.csv")))
+    lines = ["| paddle | kh | α | H/λ | H/dx | mean (min–max) over 1–2 λ | extrapolated to the paddle | loss per λ | "
+             "particles | steps | wall s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        f = {k: float(v) for k, v in r.items() if k != "paddle"}
+        lines.append(f"| {r['paddle']} | {f['kh']:.2f} | {f['alpha']:g} | {f['wave_height'] / f['wavelength']:.3f} | "
+                     f"{f['wave_height_over_dx']:.0f} | {f['mean_1_2_over_biesel']:.3f} ({f['min_1_2_over_biesel']:.3f}–"
+                     f"{f['max_1_2_over_biesel']:.3f}) | {f['extrapolated_x0_over_biesel']:.3f} | "
+                     f"{100 * f['decay_per_wavelength']:.1f} % | {f['particles']:.0f} | {f['steps']:.0f} | "
+                     f"{f['wall_seconds']:.0f} |")
+    return "\n".join(lines) + "\n"
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
+    if args == ["table"]:
+        print(markdown_table(), end="")
+        sys.exit(0)
     alpha = 0.01
     if "--alpha" in args:
         k = args.index("--alpha")
