@@ -97,9 +97,9 @@ def build(config: Config) -> Scene:
     nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
     still = wave.amplitude == 0 and wave.pedal_diameter == 0
     try:
-        # Still water (amplitude 0): the design at a nominal amplitude fixes ω; the orbit is then zero.
-        design = pedal_design(h, wave.wavelength, wave.amplitude if not still else 1e-3 * h, omega=drive_frequency(config),
-                              nu=nu, mode=wave.mode, g=GRAVITY)
+        # Still water (amplitude 0): a design at a nominal amplitude fixes ω; the orbit is then set to zero.
+        design = pedal_design(h, wave.wavelength, 1e-3 * h if still else wave.amplitude,
+                              omega=drive_frequency(config), nu=nu, mode=wave.mode, g=GRAVITY)
     except ValueError as exc:  # e.g. an inviscid free-wave design, resonant and unbounded
         raise ConfigError(f"wave.mode: {exc}") from None
     omega = float(design.omega)
