@@ -13,9 +13,10 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 ``results/rao_box.png`` (RAO against λ/L) and ``results/rao_box_table.md`` (accuracy and cost per point:
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
-Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant h2|h2_dx01]`` (``--run`` computes
+Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant h2|h2_dx01|h2_alpha002]`` (``--run`` computes
 missing points, with 2 local workers; without it only the stored points are collected; a variant runs
-the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5) or 0.01 m (λ/L = 3, pedal only) and writes
+the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
+α = 0.002 (``h2_alpha002``, pedal only) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -35,8 +36,10 @@ HULL = HERE / "hulls_rao" / "box_030.stl"
 SWEEPS = {"pedal": (RESULTS / "rao_box", []), "paddle": (RESULTS / "rao_box_paddle", ["sweep.wavelengths=[0.9, 1.2]"])}
 # Variants (--variant NAME): other scheme settings, their points in results/rao_box[_paddle]_NAME
 VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
-            "h2_dx01": ["sph.h_factor=2.0", "sph.dx=0.01", "sweep.wavelengths=[0.9]"]}
-VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx"}
+            "h2_dx01": ["sph.h_factor=2.0", "sph.dx=0.01", "sweep.wavelengths=[0.9]"],
+            "h2_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
+VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
+                  "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002"}
 
 
 def use_variant(name: str):
@@ -103,7 +106,7 @@ def main():
         use_variant(variant)
     tag = f"_{variant}" if variant else ""
     if "--run" in sys.argv:
-        run_sweeps(("pedal",) if variant == "h2_dx01" else ("pedal", "paddle"))
+        run_sweeps(("pedal",) if variant in ("h2_dx01", "h2_alpha002") else ("pedal", "paddle"))
     rows = collect()
     if not rows:
         raise SystemExit("no RAO points stored yet: run with --run")
