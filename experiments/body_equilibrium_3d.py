@@ -5,7 +5,8 @@ Box 0.32 m long, 0.2 m wide, 0.2 m high (``box_mesh``), draft 0.1 m, G 0.05 m ab
 (``wave.amplitude = 0``): 1.0 m long, 0.5 m wide, both horizontal axes periodic, 0.3 m deep, dx = 25 mm,
 h = 2 dx (the box is 8 spacings wide and high: two kernel supports), 4 periods of the 1 m wave (3.2 s).
 Targets as in 2D: heave drift below 1 % of the draft, roll and pitch below 0.2°. Writes
-results/body_equilibrium_3d.json and the run file. Run: ``python experiments/body_equilibrium_3d.py [periods]``.
+results/body_equilibrium_3d.json (``_dx<DX>`` for another spacing) and the run file.
+Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads]]]``.
 """
 
 from __future__ import annotations
@@ -39,9 +40,9 @@ wavelength = 1.0
 amplitude = 0.0
 ramp_periods = 0.0
 [sph]
-dx = 0.025
+dx = {dx}
 h_factor = 2.0
-threads = 1
+threads = {threads}
 [run]
 periods = {periods}
 [body]
@@ -56,29 +57,32 @@ fit_periods = 1.0
 """
 
 
-def main(periods: float = 4.0):
+def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1):
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
-    scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix())))
+    scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads)))
+    name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
     RESULTS.mkdir(exist_ok=True)
-    result = Simulation(scene, out_path=RESULTS / "body_equilibrium_3d.h5", progress=False).run()
+    result = Simulation(scene, out_path=RESULTS / f"{name}.h5", progress=False).run()
     wall = time.perf_counter() - start
     data = body.recorder.arrays()
     t, motion = data["time"], data["motion"]
     heave = motion[:, 1] - y0
-    summary = {"periods": periods, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
+    summary = {"periods": periods, "dx": dx, "threads": threads, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
                "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave)) / DRAFT),
                "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[:, 3])))),
                "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[:, 4])))),
                "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / (body.mass * 9.81)),
                "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]}
-    (RESULTS / "body_equilibrium_3d.json").write_text(json.dumps(summary, indent=1))
+    (RESULTS / f"{name}.json").write_text(json.dumps(summary, indent=1))
     print({k: v for k, v in summary.items() if k != "heave_series"})
 
 
 if __name__ == "__main__":
-    main(*(float(a) for a in sys.argv[1:2]))
+    args = sys.argv[1:]
+    main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
+         int(args[2]) if len(args) > 2 else 1)
