@@ -19,6 +19,7 @@ import time
 import numpy as np
 
 from fsiwave.bodies.hullforms import box_mesh
+from fsiwave.errors import SimulationError
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
 
@@ -67,7 +68,12 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1):
     y0 = float(body.x[1])
     start = time.perf_counter()
     RESULTS.mkdir(exist_ok=True)
-    result = Simulation(scene, out_path=RESULTS / f"{name}.h5", progress=False).run()
+    try:
+        result = Simulation(scene, out_path=RESULTS / f"{name}.h5", progress=False).run()
+    except SimulationError as exc:  # keep the record of a run that stopped (e.g. a particle through the bed)
+        (RESULTS / f"{name}.json").write_text(json.dumps({"periods": periods, "dx": dx, "status": str(exc),
+                                                          "wall_seconds": time.perf_counter() - start}, indent=1))
+        raise
     wall = time.perf_counter() - start
     data = body.recorder.arrays()
     t, motion = data["time"], data["motion"]
