@@ -57,3 +57,10 @@ def test_body_in_a_3d_tank_sits_on_the_centreline(tmp_path):
     assert body.x[0] == pytest.approx(0.5) and body.x[2] == pytest.approx(0.25)
     # G sits 0.05 m above the keel, the keel at the draft below the still surface
     assert body.x[1] == pytest.approx(-0.1 + 0.05, abs=1e-9)
+
+
+def test_negative_amplitude_is_refused_with_its_key():
+    from fsiwave.scenes.config import ConfigError
+
+    with pytest.raises(ConfigError, match="wave.amplitude: must be >= 0"):
+        load_config(overrides=["wave.amplitude=-0.01"])
