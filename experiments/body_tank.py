@@ -50,15 +50,7 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
         from fsiwave.bodies.frames import quaternion_from_rotation_vector, quaternion_multiply
 
         body.q = quaternion_multiply(quaternion_from_rotation_vector([0.0, 0.0, pitch_offset]), body.q)
-    fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
-    keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
-    fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
-                      mass=fluid.mass[keep], kind=fluid.kind[keep])
-    bottom = wall_block((0.0, -depth - layers * dx), (length, -depth), dx, RHO0, kind=WALL)
-    bottom.normal[:, 1] = 1.0
-    solid = body.particles()
-    particles = Particles.concatenate([fluid, bottom, solid])
-    body.place_indices(fluid.n + bottom.n)
+    particles = _tank_around(body, dx, length, depth, layers, c0)
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
                        domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
                        periodic=(True, False), threads=threads, slip=slip, **smoothing)
@@ -83,6 +75,13 @@ def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alph
     body = RigidBody(layout, cog=np.zeros(2), mass=1.0, inertia=np.eye(3), position=centre, dim=2, dofs=(),
                      gravity=G, rho0=RHO0, name="fixed")
     body.outline = poly
+    return _tank_around(body, dx, length, depth, layers, c0), params, body
+
+
+def _tank_around(body, dx, length, depth, layers, c0):
+    """Hydrostatic fluid on the lattice 0 <= x < length, -depth < y < 0, less the particles inside the body
+    (clearance dx/4), over ``layers`` rows of fixed bottom wall, then the body's particles (whose indices
+    are set here)."""
     fluid = fluid_block((0.0, -depth), (length, 0.0), dx, RHO0, G, 0.0, c0)
     keep = outside_body(body, fluid.pos, clearance=0.25 * dx)
     fluid = Particles(pos=fluid.pos[keep], vel=fluid.vel[keep], rho=fluid.rho[keep], pressure=fluid.pressure[keep],
@@ -91,7 +90,7 @@ def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alph
     bottom.normal[:, 1] = 1.0
     particles = Particles.concatenate([fluid, bottom, body.particles()])
     body.place_indices(fluid.n + bottom.n)
-    return particles, params, body
+    return particles
 
 
 def options(argv):
