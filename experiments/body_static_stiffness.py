@@ -11,7 +11,6 @@ import math
 import pathlib
 import sys
 
-import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from body_tank import G, box_polygon, run, still_tank  # noqa: E402

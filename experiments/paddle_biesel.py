@@ -17,7 +17,7 @@ import sys
 
 import numpy as np
 
-from paddle_common import RESULTS, decay_fit, paddle_toml, run_text
+from paddle_common import RESULTS, decay_fit, paddle_toml, run_text, write_rows
 
 WAVELENGTH, DEPTH, AMPLITUDE, DX, LENGTH, ABSORBER = 1.0, 0.24, 0.0375, 0.0075, 2.6, 0.6
 
@@ -42,10 +42,7 @@ def run_one(paddle):
     rows = [dict(paddle=paddle, x=float(xi), amplitude=float(ai), phase=float(pi), theory_abs=float(ti),
                  theory_phase=float(np.angle(ci)))
             for xi, ai, pi, ti, ci in zip(x, amp, result.phase, theory, design.near_field(x))]
-    with open(RESULTS / f"paddle_near_field_{paddle}.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(RESULTS / f"paddle_near_field_{paddle}.csv", rows)
     summary = dict(paddle=paddle, kh=design.k * DEPTH, height_to_stroke=design.height_to_stroke,
                    stroke=design.stroke, biesel_amplitude=design.amplitude,
                    sph_mean_1_2_wavelengths=mean_band, error_1_2=mean_band / design.amplitude - 1,
@@ -110,10 +107,7 @@ def refit():
             rows.append(dict(paddle=paddle, fit_start_periods=start, harmonics=harmonics,
                              mean_1_2_over_biesel=float(np.mean(a[band]) / target), x0_over_biesel=a0 / target,
                              decay_per_m=delta, first_probe_over_biesel=float(a[0] / target)))
-    with open(RESULTS / "paddle_biesel_refit.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(RESULTS / "paddle_biesel_refit.csv", rows)
     for r in rows:
         print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in r.items()})
 
@@ -130,10 +124,7 @@ def main(argv):
     for paddle in which:
         summary = run_one(paddle)
         path = RESULTS / f"paddle_biesel_{paddle}.csv"
-        with open(path, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(summary))
-            w.writeheader()
-            w.writerow(summary)
+        write_rows(path, [summary])
     plot()
 
 

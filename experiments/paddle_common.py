@@ -8,6 +8,7 @@ phase per probe under ``/probes``) to ``experiments/results/`` and returns the r
 
 from __future__ import annotations
 
+import csv
 import math
 import pathlib
 import time
@@ -67,6 +68,14 @@ def run_text(text: str, name: str | None = None, write: bool = True):
     out = RESULTS / f"{name}.h5" if (write and name) else None
     result = Simulation(scene, out_path=out, progress=False, write=out is not None).run()
     return scene, result, time.perf_counter() - start
+
+
+def write_rows(path, rows, fields=None):
+    """Write a list of dicts as a CSV file with a header (columns ``fields``, default the first row's keys)."""
+    with open(path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(fields or rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
 
 
 def decay_fit(x, amplitude, x_min, x_max):

@@ -18,7 +18,7 @@ import sys
 import numpy as np
 
 from fsiwave.theory import flap_height_to_stroke, piston_height_to_stroke
-from paddle_common import RESULTS, decay_fit, paddle_toml, run_text
+from paddle_common import RESULTS, decay_fit, paddle_toml, run_text, write_rows
 
 WAVELENGTH = 1.0
 CASES = ((0.08, 100), (0.24, 50), (0.6, 40))  # (h/λ, λ/dx)
@@ -67,10 +67,7 @@ def main(argv):
             w.writerow([g, p, f])
     for paddle in paddles:
         rows = [run_case(paddle, r, n) for r, n in CASES]
-        with open(RESULTS / f"paddle_efficiency_{paddle}.csv", "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-            w.writeheader()
-            w.writerows(rows)
+        write_rows(RESULTS / f"paddle_efficiency_{paddle}.csv", rows)
     plot()
 
 

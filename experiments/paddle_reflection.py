@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from fsiwave.analysis.reflection import separate_amplitudes
-from paddle_common import RESULTS, paddle_toml, run_text
+from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
 DEPTH, DX, WORK = 0.24, 0.02, 1.6
 WAVELENGTHS = (0.7, 1.0, 1.5)
@@ -101,10 +101,7 @@ def analyse():
                              reflection_with_decay=r_decay, decay_per_m=delta, residual_with_decay=res_decay,
                              incident_amplitude=float(abs(mf.incident)), target_amplitude=0.015 * lam,
                              particles=particles, steps=steps, wall_seconds=wall))
-    with open(RESULTS / "paddle_reflection.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(RESULTS / "paddle_reflection.csv", rows)
     for r in rows:
         print({k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()})
     return rows
@@ -118,7 +115,8 @@ def main(argv):
     kinds = argv[1:] or list(ABSORBERS)
     RESULTS.mkdir(parents=True, exist_ok=True)
     for kind in kinds:
-        rows = [run_case(kind, lam) for lam in WAVELENGTHS]
+        for lam in WAVELENGTHS:
+            run_case(kind, lam)
     analyse()
     plot()
 

@@ -8,11 +8,10 @@ Biésel target, goes to ``results/paddle_smoothing_length.csv`` and a Markdown t
 
 from __future__ import annotations
 
-import csv
 import sys
 import time
 
-from paddle_common import RESULTS, paddle_toml
+from paddle_common import RESULTS, paddle_toml, write_rows
 
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
@@ -39,10 +38,7 @@ def main(factors):
             rows.append({"h_factor": h_factor, "x_m": float(x), "amplitude_over_biesel": float(r),
                          "wall_s": round(wall, 1), "particle_steps": int(work)})
         print(f"h = {h_factor:g} dx: " + " ".join(f"{r:.3f}" for r in ratio) + f"  ({wall:.0f} s)", flush=True)
-    with open(RESULTS / "paddle_smoothing_length.csv", "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    write_rows(RESULTS / "paddle_smoothing_length.csv", rows)
 
 
 if __name__ == "__main__":

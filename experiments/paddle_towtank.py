@@ -23,7 +23,7 @@ import sys
 
 import numpy as np
 
-from paddle_common import RESULTS, paddle_toml, run_text
+from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
 LENGTH, DEPTH, WAVELENGTH, AMPLITUDE = 520.0, 40.0, 60.0, 2.0
 SPACINGS = (4.0, 40.0 / 14.0, 2.0)
@@ -77,10 +77,7 @@ def main(argv):
             w.writeheader()
             for i, q in enumerate(part):
                 w.writerow({**q, **({f"run_{k}": v for k, v in summary.items()} if i == 0 else {})})
-    with open(RESULTS / "paddle_towtank.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(RESULTS / "paddle_towtank.csv", rows)
     if len(losses) >= 2:
         # The amplitude decays exponentially, a = a0 exp(-delta x), so the loss saturates at 100 %: extrapolate
         # the decay rate delta = -ln(1 - loss) / (6 λ), fitted as C D^p, not the loss itself.
@@ -96,10 +93,7 @@ def main(argv):
         print(f"decay rate ≈ {math.exp(logc):.3g} D^{p:.2f} 1/m: 10 % loss over six wavelengths needs D ≈ {d10:.3g} m "
               f"(λ/D ≈ {WAVELENGTH / d10:.0f}, H/D ≈ {2 * AMPLITUDE / d10:.0f}, about "
               f"{LENGTH * DEPTH / d10 ** 2:.3g} particles in the full tank)", flush=True)
-    with open(RESULTS / "paddle_towtank_loss.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(losses[-1]))
-        w.writeheader()
-        w.writerows(losses)
+    write_rows(RESULTS / "paddle_towtank_loss.csv", losses, fields=list(losses[-1]))
     _plot(rows, losses)
 
 

@@ -19,13 +19,12 @@ Run: python experiments/pedal_vs_paddle.py
 
 from __future__ import annotations
 
-import csv
 import math
 
 import numpy as np
 
 from fsiwave.theory import dispersion_k
-from paddle_common import RESULTS, paddle_toml, run_text
+from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
 WAVELENGTH, AMPLITUDE, DEPTH, DX = 1.0, 0.0125, 0.1, 0.0125
 
@@ -98,10 +97,7 @@ def main():
                      simulated_periods=7.0, evanescent_free=f"x > {x_free:.3f} m ({x_free / DEPTH:.2f} h)",
                      tank_length=3.0, period=scene.period))
     print(rows[-1], flush=True)
-    with open(RESULTS / "pedal_vs_paddle.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(RESULTS / "pedal_vs_paddle.csv", rows)
     table = [f"Same target wave: λ = {WAVELENGTH} m, a = {AMPLITUDE} m, h = {DEPTH} m (kh = {2 * math.pi * DEPTH:.3f}), "
              f"dx = {DX} m, α = 0.01, one thread.", "",
              "| | pedal | paddle (piston) |", "|---|---|---|"]

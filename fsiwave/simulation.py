@@ -14,7 +14,7 @@ import math
 import os
 import signal
 import time as wallclock
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np

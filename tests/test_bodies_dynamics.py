@@ -34,7 +34,6 @@ def _forces_for(body, force, moment):
     rp = quaternion_to_matrix(body.q)
     r = (body._local @ rp.T)
     n = r.shape[0]
-    rows = []
     # unknowns: f (n, 3) flattened; resultant and moment rows
     a = np.zeros((6, 3 * n))
     for i in range(n):

@@ -6,7 +6,6 @@ the arithmetic is the same from run to run); the restarted run must reproduce it
 SPH state is stored in full in the checkpoint, so there is no round-off to allow for).
 """
 
-import os
 import random
 import signal
 import subprocess

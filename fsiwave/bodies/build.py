@@ -20,8 +20,7 @@ import numpy as np
 import trimesh
 
 from .frames import DOF_NAMES, DOFS_2D
-from .hydrostatics import (GRAVITY, Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d,
-                           polygon_area)
+from .hydrostatics import GRAVITY, Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
 from .mesh import load_mesh
 from .particles import default_layers, sample_mesh, sample_polygon
 from .rigid import LinearSpring, RigidBody

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .frames import (DOF_AXIS, DOF_NAMES, DOFS_2D, ROTATIONS, TRANSLATIONS, attitude_angles,
+from .frames import (DOF_AXIS, DOF_NAMES, DOFS_2D, ROTATIONS, attitude_angles,
                      quaternion_from_matrix, quaternion_from_rotation_vector, quaternion_multiply,
                      quaternion_to_matrix, rotation_vector_from_matrix)
 from .particles import BodyParticles

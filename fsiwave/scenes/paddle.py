@@ -183,7 +183,6 @@ def build(config: Config) -> Scene:
 
     n_fluid_x = int(math.floor(tank.length / dx + 1e-9))
     length_f = n_fluid_x * dx
-    n_depth = int(round(h / dx))
     absorber = beach.length if beach.length > 0 else wave.wavelength
     if absorber >= length_f:
         raise ConfigError(f"beach.length: the absorber ({absorber:g} m) must be shorter than the tank "

@@ -123,7 +123,6 @@ class Solver:
 
     def _check_setup(self, particles):
         prm = self.params
-        dim = self.dim
         for name in ("pos", "vel", "rho", "mass"):
             arr = getattr(particles, name)
             if not np.all(np.isfinite(arr)):
