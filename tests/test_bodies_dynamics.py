@@ -74,6 +74,27 @@ def test_free_fall_is_exact_for_kick_drift_kick():
     assert body.v[1] == pytest.approx(-G * t[-1], rel=1e-12)
 
 
+def test_held_body_stays_put_then_falls_freely_from_its_release():
+    """release_time: held at rest (zero velocity and acceleration seen by the fluid) until then, then the
+    exact free fall from rest, starting at the first step that begins at or after the release."""
+    dt, release = 1e-3, 0.2
+    body = RigidBody(_layout(2), cog=np.zeros(2), mass=2.0, inertia=np.eye(3), position=(0.3, 1.0), dim=2,
+                     gravity=G, release_time=release)
+    t, m = _run(body, dt, 500)
+    held = t <= release + 1e-12
+    assert np.all(m[held, 1] == 1.0)
+    t0 = t[np.flatnonzero(held)[-1]]
+    np.testing.assert_allclose(m[~held, 1], 1.0 - 0.5 * G * (t[~held] - t0) ** 2, rtol=0, atol=1e-12)
+    early = RigidBody(_layout(2), cog=np.zeros(2), mass=2.0, inertia=np.eye(3), position=(0.3, 1.0), dim=2,
+                      gravity=G, release_time=release)
+    _run(early, dt, 100)
+    _, vel, acc = early.kinematics(early.t)
+    assert np.all(vel == 0.0) and np.all(acc == 0.0)
+    with pytest.raises(ValueError, match="release_time"):
+        RigidBody(_layout(2), cog=np.zeros(2), mass=2.0, inertia=np.eye(3), position=(0.3, 1.0), dim=2,
+                  release_time=-1.0)
+
+
 def test_spring_mass_heave_period():
     mass, k = 3.0, 120.0
     body = RigidBody(_layout(2), cog=np.zeros(2), mass=mass, inertia=np.eye(3), position=(0.0, 0.0), dim=2,

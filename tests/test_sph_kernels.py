@@ -4,7 +4,7 @@
 import numpy as np
 import pytest
 
-from fsiwave.sph import FLUID, MOVING, WALL
+from fsiwave.sph import BODY, FLUID, MOVING, WALL
 from fsiwave.sph import equations as eq
 from fsiwave.sph.kernels import CUBIC, WENDLAND, kernel_f, kernel_sigma, kernel_w
 from fsiwave.sph.neighbours import Grid, NeighbourLists
@@ -108,7 +108,8 @@ def random_scene(dim, n=300, seed=0):
     rng = np.random.default_rng(seed)
     L = np.array([1.0, 0.8, 0.9][:dim])
     x = rng.uniform(0, 1, (n, dim)) * L
-    kind = np.where(rng.uniform(size=n) < 0.7, FLUID, np.where(rng.uniform(size=n) < 0.5, WALL, MOVING)).astype(np.int32)
+    u = rng.uniform(size=n)
+    kind = np.select([u < 0.7, u < 0.8, u < 0.9], [FLUID, WALL, MOVING], BODY).astype(np.int32)
     v = rng.normal(0, 0.3, (n, dim))
     rho = 1000 * (1 + rng.normal(0, 0.005, n))
     m = rho * 0.02**dim * rng.uniform(0.9, 1.1, n)
@@ -120,9 +121,10 @@ def random_scene(dim, n=300, seed=0):
     return x, v, rho, m, kind, accw, L, period
 
 
-@pytest.mark.parametrize("dim, kern, slip", [(2, WENDLAND, 0), (2, CUBIC, 0), (3, WENDLAND, 0), (3, CUBIC, 0),
-                                             (2, WENDLAND, 1), (3, WENDLAND, 1)])
-def test_fast_loops_match_naive_twin(dim, kern, slip):
+@pytest.mark.parametrize("dim, kern, slip, body_slip", [(2, WENDLAND, 0, 0), (2, CUBIC, 0, 0), (3, WENDLAND, 0, 0),
+                                                        (3, CUBIC, 0, 0), (2, WENDLAND, 1, 1), (3, WENDLAND, 1, 1),
+                                                        (2, WENDLAND, 0, 1), (3, CUBIC, 1, 0)])
+def test_fast_loops_match_naive_twin(dim, kern, slip, body_slip):
     x, v, rho, m, kind, accw, L, period = random_scene(dim, n=250 if dim == 2 else 400, seed=dim + 3 * kern)
     n = len(x)
     h = 0.06
@@ -152,14 +154,14 @@ def test_fast_loops_match_naive_twin(dim, kern, slip):
     rho_w = rho_new.copy()
     v_visc = np.zeros((n, 3))
     irho = np.zeros(n)
-    eq.wall_pass(X, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, slip, 0,
+    eq.wall_pass(X, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, slip, body_slip, 0,
                  rho0, c0, gamma, v_visc, irho)
     a = np.zeros((n, 3))
     eq.momentum_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g,
-                     alpha, nu, c0, slip, a, np.zeros((n, 10)))
+                     alpha, nu, c0, slip, body_slip, a, np.zeros((n, 10)))
     force = np.zeros((n, 3))
     eq.boundary_force_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim,
-                           alpha, nu, c0, slip, force, 1.0)
+                           alpha, nu, c0, slip, body_slip, force, 1.0)
 
     # naive twin
     xs = X[:, :dim]
@@ -192,8 +194,10 @@ def test_fast_loops_match_naive_twin(dim, kern, slip):
     rho_full = np.where(fl, rho_n, np.where(has, tait_inv(np.where(has, pw, 0), rho0, c0, gamma), rho0))
     p_full = np.where(fl, p_n, np.where(has, pw, 0.0))
     vvis = np.where((wall & has)[:, None], 2 * vs - (W[:, :, None] * vs[None, :, :]).sum(1) / np.where(has, sw, 1)[:, None], vs)
-    if slip == 1:  # free slip: walls keep their own velocity and get no viscous interaction
-        vvis = vs.copy()
+    # free slip (BODY particles: body_slip, other walls: slip): the wall keeps its own velocity and has
+    # no viscous interaction
+    free = wall & (np.where(kind == BODY, body_slip, slip) == 1)
+    vvis = np.where(free[:, None], vs, vvis)
     np.testing.assert_allclose(v_visc[:, :dim], vvis, rtol=1e-9, atol=1e-9)
     # momentum on fluid
     pres = -m[None, :] * (p_full[:, None] + p_full[None, :]) / (rho_full[:, None] * rho_full[None, :])
@@ -202,7 +206,7 @@ def test_fast_loops_match_naive_twin(dim, kern, slip):
     eta2 = 0.01 * h * h
     inv_rho_bar = 0.5 * (1 / rho_full[:, None] + 1 / rho_full[None, :])
     pi_ = np.where(ur < 0, -alpha * h * c0 * ur / (r**2 + eta2) * inv_rho_bar, 0.0)
-    visc = np.ones((n, n)) if slip == 0 else (fl[:, None] & fl[None, :]).astype(float)
+    visc = (~free[:, None] & ~free[None, :]).astype(float)
     pi_ = pi_ * visc
     pair_a = ((pres - m[None, :] * pi_) * Fm)[:, :, None] * d
     lam = visc * m[None, :] * nu * (rho_full[:, None] + rho_full[None, :]) / (rho_full[:, None] * rho_full[None, :]) * Fm * r**2 / (r**2 + eta2)
@@ -210,8 +214,8 @@ def test_fast_loops_match_naive_twin(dim, kern, slip):
     acc = pair_a.sum(axis=1) + g[:dim]
     scale = np.abs(acc[fl]).max()
     np.testing.assert_allclose(a[fl, :dim], acc[fl], rtol=1e-7, atol=1e-8 * scale)
-    # force on MOVING particles = - sum over fluid neighbours of m_f * (pair acceleration of f due to w)
-    mov = kind == MOVING
+    # force on MOVING/BODY particles = - sum over fluid neighbours of m_f * (pair acceleration of f due to w)
+    mov = (kind == MOVING) | (kind == BODY)
     fw = -(m[:, None, None] * pair_a * (fl[:, None] & mov[None, :])[:, :, None]).sum(axis=0)
     np.testing.assert_allclose(force[mov, :dim], fw[mov], rtol=1e-7, atol=1e-8 * np.abs(fw).max())
 

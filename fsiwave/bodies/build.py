@@ -131,7 +131,7 @@ def _warn_if_thin(outline, dx: float, h_over_dx: float):
     extents = np.ptp(np.asarray(outline, dtype=float), axis=0) if isinstance(outline, np.ndarray) else outline.extents
     thickness = float(np.min(extents))
     support = 2.0 * h_over_dx * dx
-    if thickness < 2.0 * support * (1.0 - 1e-9):
+    if thickness < 2.0 * support * (1.0 - 1e-6):
         warnings.warn(f"body: the hull is {thickness / dx:.1f} particle spacings thick, less than two kernel "
                       f"supports ({2 * support / dx:.1f} spacings at h = {h_over_dx:g} dx): the fluid force on it "
                       f"will be wrong; refine sph.dx to at most {thickness / (4 * h_over_dx):.4g} m", stacklevel=3)

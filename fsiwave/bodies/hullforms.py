@@ -36,6 +36,42 @@ def box_mesh(length: float, breadth: float, height: float) -> trimesh.Trimesh:
     return mesh
 
 
+def prism_mesh(outline, breadth: float) -> trimesh.Trimesh:
+    """Prism of a convex 2D section ``outline`` ((n, 2) points (x, y), metres, in order around it)
+    extruded over ``breadth`` (m) across z, centred on z = 0: a long body whose section in the plane z = 0
+    is ``outline`` (what a 2D scene sees of a mesh). Watertight with outward normals."""
+    pts = np.asarray(outline, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 3:
+        raise ValueError(f"outline: expected an (n >= 3, 2) array of points, got shape {pts.shape}")
+    if not breadth > 0:
+        raise ValueError(f"breadth: must be positive, got {breadth!r}")
+    n = len(pts)
+    centre = pts.mean(axis=0)
+    vertices = np.vstack([np.c_[pts, np.full(n, -0.5 * breadth)], np.c_[pts, np.full(n, 0.5 * breadth)],
+                          [[centre[0], centre[1], -0.5 * breadth], [centre[0], centre[1], 0.5 * breadth]]])
+    faces = []
+    for i in range(n):
+        j = (i + 1) % n
+        faces += [(i, j, n + j), (i, n + j, n + i), (2 * n, j, i), (2 * n + 1, n + i, n + j)]
+    mesh = trimesh.Trimesh(vertices=vertices, faces=np.asarray(faces), process=True)
+    mesh.fix_normals()
+    if mesh.volume < 0:
+        mesh.invert()
+    return mesh
+
+
+def rounded_box_outline(length: float, height: float, bilge_radius: float, arc_points: int = 12) -> np.ndarray:
+    """Section (x, y) of a box barge ``length`` x ``height`` (m), keel at y = 0, centred on x = 0, whose
+    two bilge corners are quarter circles of ``bilge_radius`` (m), each drawn with ``arc_points`` points;
+    counter-clockwise, starting at the starboard (+x) bilge."""
+    if not 0 < bilge_radius <= 0.5 * min(length, height):
+        raise ValueError(f"bilge_radius: must be in (0, {0.5 * min(length, height):.4g}] m, got {bilge_radius!r}")
+    a = np.linspace(-0.5 * np.pi, 0.0, arc_points)
+    right = np.c_[0.5 * length - bilge_radius + bilge_radius * np.cos(a), bilge_radius + bilge_radius * np.sin(a)]
+    left = np.c_[-right[::-1, 0], right[::-1, 1]]
+    return np.vstack([right, [[0.5 * length, height], [-0.5 * length, height]], left])
+
+
 def _two_sided_hull(x, y, w, closing_rows=("deck",), transom=False) -> trimesh.Trimesh:
     """Close a symmetric hull given its port-side grid ``x, y, w`` of shape (nu+1, nv+1).
 

@@ -137,7 +137,8 @@ class RigidBody:
       matrix of the initial attitude; dofs: free DOF names (2D: a subset of surge, heave, pitch;
       default: all DOFs of the dimension);
       springs: :class:`LinearSpring` list; prescribed: callable t -> (disp6, vel6, acc6) about the
-      initial pose (e.g. :class:`ForcedOscillation`), which replaces the dynamics; gravity: m/s^2
+      initial pose (e.g. :class:`ForcedOscillation`), which replaces the dynamics; release_time: s,
+      the body is held at its initial pose until then (the fluid settles around it) and free after; gravity: m/s^2
       (magnitude, along -y); rho0: density of the fluid for the particle masses (kg/m^3);
       indices: public particle indices in the solver's particle set (set them with
       :meth:`place_indices` after concatenating the blocks); group: the group code written into
@@ -146,7 +147,7 @@ class RigidBody:
 
     def __init__(self, layout: BodyParticles, cog, mass: float, inertia, position, rotation=None, dim: int = 3,
                  dofs=None, springs=(), prescribed=None, gravity: float = 9.81, rho0: float = 1000.0,
-                 indices=None, group: int = 0, name: str = "body"):
+                 indices=None, group: int = 0, name: str = "body", release_time: float = 0.0):
         if dim not in (2, 3):
             raise ValueError(f"dim: must be 2 or 3, got {dim!r}")
         self.dim = dim
@@ -183,6 +184,9 @@ class RigidBody:
             if dim == 2 and s.dof not in DOFS_2D:
                 raise ValueError(f"spring: {s.dof!r} is not a DOF of a 2D body")
         self.prescribed = prescribed
+        if not (math.isfinite(release_time) and release_time >= 0):
+            raise ValueError(f"release_time: must be a non-negative time in s, got {release_time!r}")
+        self.release_time = float(release_time)
         self.layout = layout
         self.group = int(group)
         cog = np.asarray(cog, dtype=float)
@@ -323,6 +327,9 @@ class RigidBody:
         if not self._have_force:
             raise ValueError(f"body {self.name!r}: step_hook before any receive_forces (the solver delivers "
                              "the initial force at construction)")
+        if t < self.release_time:  # held: the first step that starts at or after the release moves it
+            self.t = t + dt
+            return
         self._kick(0.5 * dt)
         self._drift(dt)
         self.t = t + dt
@@ -346,6 +353,9 @@ class RigidBody:
                 self._kick(0.5 * self._pending_dt)
                 self._pending_dt = None
             self._update_accelerations()
+            if t < self.release_time:  # a held body does not accelerate (its walls push as fixed walls)
+                self.accel = np.zeros(3)
+                self.alpha = np.zeros(3)
         self._have_force = True
         if self.recorder is not None:
             self.recorder.sample(t, self)

@@ -206,9 +206,12 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     t_body, motion = record["time"], record["motion"]
     # The recorder samples every (variable) time step: resample on the probes' uniform clock.
     grid = result.time[(result.time >= t_body[0]) & (result.time <= t_body[-1])]
-    resampled = np.stack([np.interp(grid, t_body, motion[:, j]) for j in range(motion.shape[1])], axis=1)
+    def resample(columns):
+        return np.stack([np.interp(grid, t_body, columns[:, j]) for j in range(columns.shape[1])], axis=1)
+
     records = {"free_time": free.time, "free_eta": free.eta, "body_time": result.time, "body_eta": result.eta,
-               "motion_time": grid, "motion": resampled, "probes_x": np.asarray(probes)}
+               "motion_time": grid, "motion": resample(motion), "fluid_force": resample(record["fluid_force"]),
+               "fluid_moment": resample(record["fluid_moment"]), "probes_x": np.asarray(probes)}
     figures = {"method": point.method, "omega": omega, "k": k, "depth": h, "body_x": x_b, "window_start": t0,
                "window_end": t1, "k_radiated": k_r, "incident_target": float(free_scene.theory_amplitude),
                "particles": int(result.particles), "steps": int(result.steps), "wall_seconds": wall,
@@ -227,8 +230,8 @@ def analyse_point(records: dict, figures: dict) -> dict:
     """The result row of one point from its stored records (see :func:`run_rao_point`).
 
     ``records``: free_time, free_eta (n_t, n_p) (body-free run; probe 0 at the body centre, then the
-    separation probes), body_time, body_eta, motion_time, motion (n, 6) on the probes' clock, probes_x
-    (m); ``figures``: method, omega (rad/s), k (rad/m), depth (m), body_x (m), window_start/end (s),
+    separation probes), body_time, body_eta, motion_time, motion (n, 6), fluid_force (N) and fluid_moment
+    (N m about G; per metre in 2D) (n, 3) on the probes' clock, probes_x (m); ``figures``: method, omega (rad/s), k (rad/m), depth (m), body_x (m), window_start/end (s),
     k_radiated (rad/m), incident_target (m), the run sizes and times. Heave and pitch are fitted at ω
     after removing their mean and a linear drift over the window (a floating body settles slowly onto
     the SPH equilibrium), the incident wave at the body centre from the body-free run.

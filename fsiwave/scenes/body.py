@@ -87,6 +87,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         known = {f.name for f in dataclasses.fields(cb)}
         raise ConfigError(f"body.{key if key in known else 'mesh'}: {text}") from None
     body.recorder = BodyRecorder(every=record_every)
+    body.release_time = float(cb.release)
 
     old = scene.particles
     keep = np.ones(old.n, dtype=bool)
@@ -113,6 +114,8 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         domain_max = list(params.domain_max)
         domain_max[1] = top
         params = dataclasses.replace(params, domain_max=tuple(domain_max))
+    if config.body.slip != "tank":
+        params = dataclasses.replace(params, body_slip=config.body.slip)
 
     info = dict(scene.info)
     info.update({"body_mass": float(body.mass), "body_x": float(body.x[0]), "body_y": float(body.x[1]),

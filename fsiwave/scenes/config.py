@@ -99,6 +99,7 @@ class SPHConfig:
     alpha: float = _key(0.01, "artificial viscosity coefficient α (acts like ν = α h c0 / 8 in 2D, /10 in 3D)")
     nu: float = _key(0.0, "laminar kinematic viscosity (m^2/s), added to the artificial one")
     delta: float = _key(0.1, "density diffusion coefficient δ")
+    shifting: float = _key(0.0, "particle shifting coefficient (0 = off, 1 = the δ+-SPH shifting of Sun et al. 2017)")
     c0: float = _key(0.0, "numerical sound speed (m/s); 0 = automatic from depth and orbital velocity")
     cfl: float = _key(0.25, "time step = cfl · h / c0")
     threads: int = _key(0, "numba threads; 0 = all available cores")
@@ -160,6 +161,10 @@ class BodyConfig:
     x: float = _key(0.0, "mean x position of the body in the tank (m)")
     dofs: list = _key(["heave", "pitch"], "free degrees of freedom", kind=str)
     spring: dict = _key({}, "linear spring stiffness per dof (N/m or N·m/rad), e.g. {surge = 50.0}", kind=float)
+    release: float = _key(0.0, "time (s) the body is held at its initial pose before it moves freely "
+                          "(the fluid settles around it first)")
+    slip: str = _key("tank", "wall condition on the hull: tank (the tank walls' own: no-slip in a pedal tank, "
+                     "free-slip in a paddle tank), no-slip or free-slip", choices=("tank", "no-slip", "free-slip"))
 
     @property
     def spring_stiffness(self) -> dict:
@@ -393,9 +398,9 @@ def validate(config: Config) -> Config:
               "sph.dx", "sph.h_factor", "sph.cfl", "run.periods", "output.fit_periods",
               "output.profile_points", "beach.slope", "paddle.thickness_layers")
     _non_negative(config, "wave.amplitude", "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
-                  "sph.delta", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
+                  "sph.delta", "sph.shifting", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
                   "output.sample_dt", "output.snapshot_every", "paddle.stroke", "wave.pedal_diameter", "beach.length",
-                  "beach.strength", "body.mass", "body.draft", "sweep.steepness")
+                  "beach.strength", "body.mass", "body.draft", "body.release", "sweep.steepness")
     _need(sph.h_factor <= 3.0, "sph.h_factor", f"must be <= 3 (kernel support grows as h_factor^dim), got {sph.h_factor:g}")
     _need(sph.cfl <= 1.0, "sph.cfl", f"must be <= 1, got {sph.cfl:g}")
     _need(sph.delta <= 1.0, "sph.delta", f"must be <= 1, got {sph.delta:g}")

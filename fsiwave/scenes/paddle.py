@@ -265,7 +265,8 @@ def build(config: Config) -> Scene:
     y_min = -h - layers * dx - support
     try:
         params = SPHParams(dim=2, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=RHO0, c0=c0, eos="tait",
-                           gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta, gravity=(0.0, -GRAVITY),
+                           gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta,
+                           shifting=sph.shifting, gravity=(0.0, -GRAVITY),
                            cfl=sph.cfl, domain_min=(x_min, y_min), domain_max=(x_max, y_top + 4 * support),
                            periodic=(False, False), slip="free-slip", threads=sph.threads or None)
     except ValueError as exc:

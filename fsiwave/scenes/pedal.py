@@ -161,7 +161,8 @@ def build(config: Config) -> Scene:
         periodic, gravity = (True, False, tank.sides == "periodic"), (0.0, -GRAVITY, 0.0)
     try:
         params = SPHParams(dim=dim, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=RHO0, c0=c0, eos="tait",
-                           gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta, gravity=gravity,
+                           gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta,
+                           shifting=sph.shifting, gravity=gravity,
                            cfl=sph.cfl, domain_min=domain_min, domain_max=domain_max, periodic=periodic,
                            slip="no-slip", threads=sph.threads or None)
     except ValueError as exc:

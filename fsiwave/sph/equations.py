@@ -18,6 +18,7 @@ Notation: r_ij = r_i - r_j, V_j = m_j / rho_j, grad_i W_ij = F_ij r_ij (see kern
 * Walls: generalised wall boundary of Adami, Hu & Adams (2012):
       p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf,  rho_w = EOS^-1(p_w),
       no-slip: v_w,visc = 2 v_w - sum_f v_f W_wf / sum_f W_wf; free slip: no viscous wall term.
+  The condition is chosen separately for BODY particles (``body_slip``) and for the other walls (``slip``).
 """
 
 import math
@@ -30,6 +31,12 @@ from .neighbours import min_image
 from .state import BODY, FLUID, MOVING
 
 FREE_SLIP = 1
+
+
+@numba.njit(cache=True, inline="always")
+def _free_slip(kind_j, slip, body_slip):
+    """True when boundary particle j has no viscous wall term (its condition is free slip)."""
+    return (body_slip if kind_j == BODY else slip) == FREE_SLIP
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
@@ -100,10 +107,11 @@ def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
-              slip, eos, rho0, c0, gamma, v_visc, irho):
+              slip, body_slip, eos, rho0, c0, gamma, v_visc, irho):
     """Adami et al. (2012) wall state: pressure p (Pa) and density rho of boundary particles from their
     fluid neighbours, including the hydrostatic (g - a_w) term, and the velocity v_visc (m/s) seen by
-    the viscous terms (no-slip extrapolation or the wall's own velocity for free slip); also irho = 1/rho
+    the viscous terms (no-slip extrapolation or the wall's own velocity for free slip; ``body_slip`` for
+    BODY particles, ``slip`` for the others); also irho = 1/rho
     of every particle (fluid densities must be up to date)."""
     n = x.shape[0]
     inv_h = 1.0 / h
@@ -146,7 +154,7 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
             rw = eos_density(pw, eos, rho0, c0, gamma)
             rho[i] = rw
             irho[i] = 1.0 / rw
-            if slip == FREE_SLIP:
+            if _free_slip(kind[i], slip, body_slip):
                 v_visc[i, 0] = v[i, 0]
                 v_visc[i, 1] = v[i, 1]
                 v_visc[i, 2] = v[i, 2]
@@ -164,9 +172,8 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def _pack_momentum(x, v_visc, irho, p, m, kind, slip, work):
+def _pack_momentum(x, v_visc, irho, p, m, kind, slip, body_slip, work):
     n = x.shape[0]
-    wall_visc = 1.0 if slip != FREE_SLIP else 0.0
     for j in numba.prange(n):
         work[j, 0] = x[j, 0]
         work[j, 1] = x[j, 1]
@@ -177,7 +184,7 @@ def _pack_momentum(x, v_visc, irho, p, m, kind, slip, work):
         work[j, 6] = p[j]
         work[j, 7] = irho[j]
         work[j, 8] = m[j]
-        work[j, 9] = 1.0 if kind[j] == FLUID else wall_visc
+        work[j, 9] = 1.0 if kind[j] == FLUID else (0.0 if _free_slip(kind[j], slip, body_slip) else 1.0)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
@@ -233,18 +240,18 @@ def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity,
 
 
 def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim, gravity,
-                  alpha, nu, c0, slip, a, work, grad_scale=1.0):
+                  alpha, nu, c0, slip, body_slip, a, work, grad_scale=1.0):
     """Acceleration a (m/s^2) of fluid particles: pressure gradient, Monaghan artificial viscosity,
     Morris laminar viscosity and gravity; boundary particles get a = 0 here. irho = 1/rho (m^3/kg);
     the mean density of the artificial viscosity is taken as 1/rho_bar = (1/rho_i + 1/rho_j)/2.
     ``work`` is an (N, 10) scratch array for the packed neighbour data."""
-    _pack_momentum(x, v_visc, irho, p, m, kind, slip, work)
+    _pack_momentum(x, v_visc, irho, p, m, kind, slip, body_slip, work)
     _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a, float(grad_scale))
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
-                        alpha, nu, c0, slip, force, grad_scale):
+                        alpha, nu, c0, slip, body_slip, force, grad_scale):
     """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair
     terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum);
     ``grad_scale`` must be the one given to the momentum pass."""
@@ -253,7 +260,6 @@ def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, 
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     ahc = alpha * h * c0
-    wall_visc = slip != FREE_SLIP
     for w in numba.prange(n):
         kw = kind[w]
         if kw != MOVING and kw != BODY:
@@ -266,6 +272,7 @@ def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, 
         irw = irho[w]
         pw = p[w]
         mw = m[w]
+        wall_visc = not _free_slip(kw, slip, body_slip)
         f0 = 0.0
         f1 = 0.0
         f2 = 0.0

@@ -61,11 +61,15 @@ class SPHParams:
     coefficient (Antuono et al. 2010 form with the hydrostatic correction); gravity: vector
     (m/s^2); cfl: Courant number on h/(c0 + |v|max); domain_min/domain_max: box (m) the
     particles must stay in; periodic: per-axis flags (x and z only); slip: wall condition;
+    body_slip: the condition on BODY particles (None: the same as ``slip``), e.g. a free-slip hull
+    in a no-slip pedal tank, whose bed must drive the fluid through its Stokes layer;
     threads: numba thread count (None = numba's default); neighbour_skin: Verlet-list skin as
     a fraction of the kernel support (lists are rebuilt when a particle moved half of it);
     max_mach: the setup check demands c0 >= max(sqrt(g H), |v|max) / max_mach; gradient_correction:
     divide the kernel gradient by its first moment on the initial lattice (see :attr:`lattice_gradient_moment`),
-    which removes the lattice part of the pressure-gradient error at small h_factor (off by default).
+    which removes the lattice part of the pressure-gradient error at small h_factor (off by default);
+    shifting: particle-shifting coefficient A (dimensionless; 0 = off, 1 = the delta+-SPH shifting of
+    Sun et al. 2017, scaled by the largest fluid speed), see :mod:`fsiwave.sph.shifting`.
     """
 
     dim: int = 2
@@ -85,10 +89,12 @@ class SPHParams:
     domain_max: tuple = (2.0, 0.5)
     periodic: tuple = (True, False)
     slip: str = "no-slip"
+    body_slip: str | None = None
     threads: int | None = None
     neighbour_skin: float = 0.15
     max_mach: float = 0.1
     gradient_correction: bool = False
+    shifting: float = 0.0
 
     def __post_init__(self):
         if self.dim not in (2, 3):
@@ -98,7 +104,7 @@ class SPHParams:
             value = getattr(self, name)
             if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
                 raise ValueError(f"{name}: must be a positive finite number, got {value!r}")
-        for name in ("alpha", "nu", "delta", "neighbour_skin"):
+        for name in ("alpha", "nu", "delta", "neighbour_skin", "shifting"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name}: must be a non-negative finite number, got {value!r}")
@@ -108,6 +114,8 @@ class SPHParams:
             raise ValueError(f"eos: must be one of {sorted(EOS_CODES)}, got {self.eos!r}")
         if self.slip not in SLIP_CODES:
             raise ValueError(f"slip: must be one of {sorted(SLIP_CODES)}, got {self.slip!r}")
+        if self.body_slip is not None and self.body_slip not in SLIP_CODES:
+            raise ValueError(f"body_slip: must be one of {sorted(SLIP_CODES)} or None, got {self.body_slip!r}")
         if not (self.gamma >= 1.0 and math.isfinite(self.gamma)):
             raise ValueError(f"gamma: must be >= 1, got {self.gamma!r}")
         if self.cfl > 1.0:
@@ -178,8 +186,9 @@ class SPHParams:
 
     @property
     def codes(self) -> tuple:
-        """(kernel code, eos code, slip code) used by the compiled loops."""
-        return KERNEL_CODES[self.kernel], EOS_CODES[self.eos], SLIP_CODES[self.slip]
+        """(kernel code, eos code, wall slip code, body slip code) used by the compiled loops."""
+        body = self.slip if self.body_slip is None else self.body_slip
+        return KERNEL_CODES[self.kernel], EOS_CODES[self.eos], SLIP_CODES[self.slip], SLIP_CODES[body]
 
     def to_dict(self) -> dict:
         """Plain dictionary of the fields (for checkpoints and run files)."""

@@ -115,6 +115,10 @@ class Solver:
         for name in ("x", "v", "a", "acc_w", "v_visc", "force", "x_build"):
             setattr(self, name, np.zeros((n, 3)))
         self.work = np.zeros((n, 10))
+        # scratch of the particle shifting (recomputed every step, so never reordered)
+        self._shepard = np.ones(n)
+        self._normal = np.zeros((n, 3))
+        self._shift_vec = np.zeros((n, 3))
         for name in ("rho", "rho_new", "irho", "p", "m", "rho_t", "drho"):
             setattr(self, name, np.zeros(n))
         self.kind = np.zeros(n, dtype=np.int32)
@@ -180,7 +184,7 @@ class Solver:
                 raise ValueError(f"driven[{k}].kinematics: at t0 = {self.t} s particle {int(idx[bad[0]])} is outside "
                                  f"the domain {prm.domain_min}..{prm.domain_max} (at {pos[bad[0]].tolist()})")
         self._rebuild()
-        kern, eos, slip = self._codes
+        kern, eos, slip, body_slip = self._codes
         from .eos import pressure_from_density
 
         self.p[fluid] = pressure_from_density(self.rho[fluid], prm.eos, prm.rho0, prm.c0, prm.gamma)
@@ -230,19 +234,36 @@ class Solver:
 
     def _rates(self):
         prm = self.params
-        kern, eos, slip = self._codes
+        kern, eos, slip, body_slip = self._codes
         nb = self.nbl
         per = self.grid.period
         h = prm.smoothing_length
         eq.wall_pass(self.x, self.v, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
-                     kern, self.dim, self._gravity, slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc, self.irho)
+                     kern, self.dim, self._gravity, slip, body_slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc,
+                     self.irho)
         eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
-                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, self.a, self.work,
-                         self._gscale)
+                         h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, body_slip, self.a,
+                         self.work, self._gscale)
         if self._group_pub or np.any(self.kind >= MOVING):
             eq.boundary_force_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start,
-                                   nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, self.force,
-                                   self._gscale)
+                                   nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, body_slip,
+                                   self.force, self._gscale)
+
+    def _shift(self, dt):
+        """Particle shifting after the drift (fsiwave.sph.shifting) on the current Verlet lists, with
+        CFL Ma = U_max dt / h from the largest fluid speed of the last step."""
+        from .shifting import apply_shift, shift_pass, surface_pass
+
+        prm = self.params
+        nb = self.nbl
+        per = self.grid.period
+        h = prm.smoothing_length
+        kern = self._codes[0]
+        surface_pass(self.x, self.kind, nb.nb_start, nb.nb_list, per, h, kern, self.dim, prm.dx, self._shepard,
+                     self._normal)
+        shift_pass(self.x, self.kind, nb.nb_start, nb.nb_list, per, h, kern, self.dim, prm.dx,
+                   prm.shifting * math.sqrt(self._vmax2) * dt / h, self._shepard, self._normal, self._shift_vec)
+        apply_shift(self.x, self._shift_vec, self.kind)
 
     def _wall_power(self):
         """Power (W, per metre in 2D) the MOVING/BODY particles deliver to the fluid."""
@@ -285,7 +306,7 @@ class Solver:
             dt = dt_max
         elif not (0.0 < dt <= dt_max * (1 + 1e-12)):
             raise ValueError(f"dt: {dt} s must be positive and at most the stable step {dt_max:.4g} s")
-        kern, eos, slip = self._codes
+        kern, eos, slip, body_slip = self._codes
         dim = self.dim
         t_new = self.t + dt
         kick_drift(self.x, self.v, self.a, self.rho, self.rho_t, self.kind, dt, dim, self._gravity, self._g_mag,
@@ -295,6 +316,8 @@ class Solver:
             if hook is not None:
                 hook(self.t, dt)
         self._apply_kinematics(t_new)
+        if prm.shifting > 0.0:
+            self._shift(dt)
         g = self.grid
         d2, bad, nan = max_displacement2(self.x, self.x_build, g.lo, g.length, g.check, dim)
         if nan >= 0:
@@ -392,7 +415,7 @@ class Solver:
         (compression) energy, ``wall_work`` done on the fluid by moving walls and bodies since the start,
         and ``total`` = kinetic + potential + elastic - wall_work (constant without dissipation)."""
         prm = self.params
-        kern, eos, slip = self._codes
+        kern, eos, slip, body_slip = self._codes
         ek, ep, ei = fluid_energies(self.x, self.v, self.rho, self.m, self.kind, self.dim, self._gravity, eos,
                                     prm.rho0, prm.c0, prm.gamma)
         return dict(kinetic=ek, potential=ep, elastic=ei, wall_work=self.wall_work,
