@@ -7,7 +7,8 @@ section in the same depth from the 2D Rankine-panel solver fsiwave.theory.bem2d 
 against published rectangle data), and the damped free-decay period from the complex root of
 -ω²(m + A33) - iωB33 + C33 = 0.  Target: SPH period within 5 % of the linear estimate, amplitude
 decaying.  Writes experiments/results/body_heave_decay*.json.
-Usage: python experiments/body_heave_decay.py [--dx DX] [--h-factor H] [t_end [alpha [tank_length]]]
+Usage: python experiments/body_heave_decay.py [--dx DX] [--h-factor H] [--slip free-slip]
+[t_end [alpha [tank_length]]]
 """
 
 import json
@@ -100,12 +101,12 @@ def measured_period(t, y):
     return 2.0 * np.mean(np.diff(times)), times
 
 
-def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix=""):
+def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix="", slip="no-slip"):
     ref = linear_estimate()
     offset = -0.2 * DRAFT
     particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=dx, length=length, depth=DEPTH, draft=DRAFT,
                                          cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=offset,
-                                         alpha=alpha, h_factor=h_factor)
+                                         alpha=alpha, h_factor=h_factor, slip=slip)
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=5)
     wall = time.time() - start
@@ -121,7 +122,7 @@ def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix=""):
     ref["cummins_crossings"] = lin_crossings.tolist()
     ref["cummins_half_cycle_peaks"] = lin_peaks
     ref["added_mass_inf_ratio"] = a_inf_ratio
-    result = {"reference": ref, "t_end": t_end, "alpha": alpha, "dx": dx, "h_factor": params.h_factor, "tank_length": length, "particles": int(particles.n),
+    result = {"reference": ref, "t_end": t_end, "alpha": alpha, "dx": dx, "h_factor": params.h_factor, "slip": slip, "tank_length": length, "particles": int(particles.n),
               "steps": int(solver.n_steps), "wall_seconds": wall, "initial_offset": offset,
               "period_sph_all_crossings": float(period), "period_sph_first_two": float(period_early),
               "crossings": crossings.tolist(), "half_cycle_peaks": peaks,
@@ -144,7 +145,8 @@ def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix=""):
 
 
 if __name__ == "__main__":
-    from body_tank import options
+    from body_tank import options, slip_option
 
     (dx, h_factor, suffix), args = options(sys.argv[1:])
-    main(*(float(a) for a in args[:3]), dx=dx, h_factor=h_factor, suffix=suffix)
+    slip, slip_suffix, args = slip_option(args)
+    main(*(float(a) for a in args[:3]), dx=dx, h_factor=h_factor, suffix=suffix + slip_suffix, slip=slip)

@@ -108,6 +108,18 @@ def options(argv):
     return (dx, h_factor, suffix), argv
 
 
+def slip_option(argv):
+    """Split ``--slip no-slip|free-slip`` off a script's arguments: (slip, file-name suffix, remaining
+    arguments); the default is no-slip with an empty suffix."""
+    argv = list(argv)
+    if "--slip" not in argv:
+        return "no-slip", "", argv
+    k = argv.index("--slip")
+    slip = argv[k + 1]
+    del argv[k:k + 2]
+    return slip, f"_{slip}", argv
+
+
 def run(particles, params, body, t_end: float, every: int = 10):
     """Advance a solver with ``body`` as its driven group to ``t_end`` (s); returns (time, motion, fluid_force, solver)."""
     from fsiwave.bodies import BodyRecorder

@@ -13,10 +13,12 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 ``results/rao_box.png`` (RAO against λ/L) and ``results/rao_box_table.md`` (accuracy and cost per point:
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
-Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant h2|h2_dx01|h2_alpha002]`` (``--run`` computes
+Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAME: h2, h2_dx01, h2_alpha002,
+h2_freeslip, h2_freeslip_alpha002) (``--run`` computes
 missing points, with 2 local workers; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
-α = 0.002 (``h2_alpha002``, pedal only) and writes
+α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
+only; ``h2_freeslip_alpha002`` with α = 0.002 too) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -37,9 +39,14 @@ SWEEPS = {"pedal": (RESULTS / "rao_box", []), "paddle": (RESULTS / "rao_box_padd
 # Variants (--variant NAME): other scheme settings, their points in results/rao_box[_paddle]_NAME
 VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_dx01": ["sph.h_factor=2.0", "sph.dx=0.01", "sweep.wavelengths=[0.9]"],
-            "h2_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
+            "h2_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            "h2_freeslip": ["sph.h_factor=2.0", 'body.slip="free-slip"', "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            "h2_freeslip_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
+                                     "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
-                  "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002"}
+                  "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
+                  "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
+                  "h2_freeslip_alpha002": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002"}
 
 
 def use_variant(name: str):
@@ -106,7 +113,7 @@ def main():
         use_variant(variant)
     tag = f"_{variant}" if variant else ""
     if "--run" in sys.argv:
-        run_sweeps(("pedal",) if variant in ("h2_dx01", "h2_alpha002") else ("pedal", "paddle"))
+        run_sweeps(("pedal",) if variant.startswith(("h2_dx01", "h2_alpha002", "h2_freeslip")) else ("pedal", "paddle"))
     rows = collect()
     if not rows:
         raise SystemExit("no RAO points stored yet: run with --run")

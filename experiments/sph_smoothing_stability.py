@@ -11,6 +11,9 @@
    at h = 2 dx that is the rest spacing itself, so a particle that comes closer meets a weaker push; the
    near-bed particles then drift into the bed and clump, and the run blows up.
 
+3. The same at h = 2 dx with the particle shifting of delta+-SPH (``SPHParams.shifting = 1``), which keeps
+   the near-bed particles from clustering.
+
 Writes results/sph_smoothing_stability.csv. Run: ``python experiments/sph_smoothing_stability.py``.
 """
 
@@ -47,28 +50,28 @@ class RampedOrbit:
                 -r * self.omega ** 2 * np.c_[c, s])
 
 
-def tank(length, depth, h_factor, kind, c0):
+def tank(length, depth, h_factor, kind, c0, shifting=0.0):
     params = SPHParams(dim=2, dx=DX, h_factor=h_factor, c0=c0, alpha=0.02, domain_min=(0.0, -depth - 0.3),
-                       domain_max=(length, 0.5), threads=1, periodic=(True, False))
+                       domain_max=(length, 0.5), threads=1, periodic=(True, False), shifting=shifting)
     fluid = fluid_block((0.0, -depth), (length, 0.0), DX, RHO0, G, 0.0, c0)
     bottom = wall_block((0.0, -depth - params.wall_layers * DX), (length, -depth), DX, RHO0, kind=kind)
     return Particles.concatenate([fluid, bottom]), params
 
 
-def still_water(h_factor, t_end=4.0):
-    particles, params = tank(1.0, 0.4, h_factor, WALL, sound_speed(0.4, 0.0, G))
+def still_water(h_factor, t_end=4.0, shifting=0.0):
+    particles, params = tank(1.0, 0.4, h_factor, WALL, sound_speed(0.4, 0.0, G), shifting)
     solver = Solver(particles, params)
     speeds = []
     for n in range(1, int(round(t_end / 0.5)) + 1):
         solver.advance(0.5 * n)
         fluid = solver.particles.kind == FLUID
         speeds.append(float(np.abs(solver.particles.vel[fluid]).max()))
-    return {"case": "still", "h_factor": h_factor, "max_speed_mm_s": 1e3 * max(speeds[2:]),
+    return {"case": "still", "h_factor": h_factor, "shifting": shifting, "max_speed_mm_s": 1e3 * max(speeds[2:]),
             "speeds_mm_s": " ".join(f"{1e3 * s:.1f}" for s in speeds)}
 
 
-def orbiting_bed(h_factor, period, t_end=4.0):
-    particles, params = tank(0.8, 0.2, h_factor, MOVING, 15.0)
+def orbiting_bed(h_factor, period, t_end=4.0, shifting=0.0):
+    particles, params = tank(0.8, 0.2, h_factor, MOVING, 15.0, shifting)
     idx = np.flatnonzero(particles.kind == MOVING)
     solver = Solver(particles, params, driven=[RampedOrbit(idx, particles.pos[idx], 0.5 * DX, period,
                                                            2 * math.pi / 0.8, 1.0)])
@@ -85,7 +88,7 @@ def orbiting_bed(h_factor, period, t_end=4.0):
             speed.append(float(np.abs(p.vel[f]).max()))
     except SimulationError as exc:
         status = str(exc)
-    return {"case": f"orbit T = {period:g} s", "h_factor": h_factor, "status": status,
+    return {"case": f"orbit T = {period:g} s", "h_factor": h_factor, "shifting": shifting, "status": status,
             "t_reached": float(solver.t), "min_fluid_gap_dx": min(fluid_gap), "min_wall_gap_dx": min(wall_gap),
             "max_speed_m_s": max(speed), "orbit_speed_m_s": 0.5 * DX * 2 * math.pi / period}
 
@@ -93,6 +96,8 @@ def orbiting_bed(h_factor, period, t_end=4.0):
 if __name__ == "__main__":
     rows = [still_water(hf) for hf in (1.3, 1.5, 1.7, 2.0)]
     rows += [orbiting_bed(hf, period) for period in (2.0, 0.5) for hf in (1.3, 1.6, 2.0)]
+    # the delta+-SPH particle shifting (SPHParams.shifting = 1) at h = 2 dx
+    rows += [still_water(2.0, shifting=1.0)] + [orbiting_bed(2.0, period, shifting=1.0) for period in (2.0, 0.5)]
     fields = sorted({k for r in rows for k in r}, key=lambda k: (k != "case", k != "h_factor", k))
     RESULTS.mkdir(exist_ok=True)
     with open(RESULTS / "sph_smoothing_stability.csv", "w", newline="") as fh:

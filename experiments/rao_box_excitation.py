@@ -1,0 +1,76 @@
+"""Wave exciting force on the fixed box of ``rao_box_sweep.py`` in the pedal tank, against the 2D linear
+reference: which part of the RAO gap is the excitation?
+
+The box (0.3 m long, 0.16 m high, draft 0.08 m, water 0.3 m deep, dx = 0.02 m, h = 2 dx, ka = 0.047) is
+held fixed (``body.dofs = []``) at λ/L = 3, 4, 5 in the same pedal tank as the RAO points (relaxation
+zone, steady start; free-slip hull, α = 0.002, where the forced-heave radiation coefficients are within
+3 % of bem2d, docs/rao.md). The vertical force and the pitch moment about G are fitted at ω over the
+RAO window and divided by the incident amplitude measured without the body; reference:
+``fsiwave.theory.bem2d.section_rao(...).exciting_force`` (direct diffraction, deep-water incident wave).
+
+Writes ``results/rao_box_excitation/`` (the sweep) and ``results/rao_box_excitation.md``.
+Run: ``cd experiments && python rao_box_excitation.py``.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+SETTINGS = ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"', "body.dofs=[]",
+            "sweep.wavelengths=[0.9, 1.2, 1.5]"]
+
+
+def main():
+    import os
+
+    from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.cli import main as cli
+    from fsiwave.theory.bem2d import section_rao
+
+    from rao_box_sweep import ensure_hull
+
+    os.chdir(HERE)
+    ensure_hull()
+    out = RESULTS / "rao_box_excitation"
+    args = ["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2", "--quiet"]
+    for s in SETTINGS:
+        args += ["--set", s]
+    code = cli(args)
+    if code != 0:
+        raise SystemExit(code)
+    mass = 1000.0 * 0.3 * 0.08
+    polygon = np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]])
+    lines = ["| λ/L | a_inc (mm) | F_y / a SPH (N/m²) | bem2d | err % | Δφ (°) | M / a SPH (N/m) | bem2d | err % | Δφ (°) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for path in sorted((out / "records").glob("*.npz")):
+        with np.load(path) as d:
+            omega, t0, t1 = float(d["fig_omega"]), float(d["fig_window_start"]), float(d["fig_window_end"])
+            lam, x_b = float(2 * math.pi / d["fig_k"]), float(d["fig_body_x"])
+            incident = fit_harmonic(d["free_time"], d["free_eta"][:, 0], omega, t_start=t0, t_end=t1)
+            force = fit_harmonic(d["motion_time"], d["fluid_force"][:, 1], omega, t_start=t0, t_end=t1)
+            moment = fit_harmonic(d["motion_time"], d["fluid_moment"][:, 1], omega, t_start=t0, t_end=t1)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ref = section_rao(polygon + [0.0, 0.0], omega, 0.3, mass, (0.0, -0.03), mass * (0.3 ** 2 + 0.16 ** 2) / 12,
+                              dofs=("heave", "pitch"), incident="deep")
+        a = incident.complex_amplitude
+        cells = [f"{lam / 0.3:.3g}", f"{1e3 * abs(a):.2f}"]
+        for sph, ref_value in ((force.complex_amplitude / a, ref.exciting_force[1]),
+                               (moment.complex_amplitude / a, ref.exciting_force[2])):
+            dphi = (math.degrees(np.angle(sph / ref_value)) + 180) % 360 - 180
+            cells += [f"{abs(sph):.4g}", f"{abs(ref_value):.4g}", f"{100 * (abs(sph) / abs(ref_value) - 1):+.1f}",
+                      f"{dphi:+.0f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    text = "\n".join(lines) + "\n"
+    (RESULTS / "rao_box_excitation.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

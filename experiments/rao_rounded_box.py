@@ -1,0 +1,62 @@
+"""Is the box's missing RAO peak flow separation at its sharp bilges? The box of ``rao_box_sweep.py`` with
+rounded bilges.
+
+The same section (0.3 m long, 0.16 m high, draft 0.08 m, G 0.05 m above the keel, heave and pitch free,
+water 0.3 m deep, dx = 0.02 m, h = 2 dx, ka = 0.047, free-slip hull in the no-slip pedal tank) with its two
+bilge corners rounded to a radius of ``--radius`` (default 0.04 m, half the draft), pedal points at
+λ/L = 3, 4, 5 (``fsiwave rao``; mass solved from the draft, inertia from the mesh), against the 2D linear
+reference of the same rounded section. Potential flow has no separation, so if the sharp box's shortfall
+(docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
+
+Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04]``.
+"""
+
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+
+
+def main():
+    import os
+
+    from fsiwave.bodies.hullforms import prism_mesh, rounded_box_outline
+    from fsiwave.cli import main as cli
+
+    os.chdir(HERE)
+    radius = float(sys.argv[sys.argv.index("--radius") + 1]) if "--radius" in sys.argv else 0.04
+    tag = f"rao_rounded_box_r{round(1e3 * radius)}"
+    hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
+    if not hull.exists():
+        hull.parent.mkdir(parents=True, exist_ok=True)
+        prism_mesh(rounded_box_outline(0.3, 0.16, radius, arc_points=16), 0.12).export(hull)
+    out = RESULTS / tag
+    code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
+                "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
+                "--set", 'body.slip="free-slip"', "--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
+    if code != 0:
+        raise SystemExit(code)
+    with open(out / "rao.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    sph = [r for r in rows if r["method"] == "pedal"]
+    ref = [r for r in rows if r["method"] != "pedal"]
+    lines = ["| λ/L | heave | ref | err % | pitch | ref | err % |", "|---|---|---|---|---|---|---|"]
+    for r in sorted(sph, key=lambda r: float(r["wavelength"])):
+        near = min(ref, key=lambda p: abs(float(p["omega"]) - float(r["omega"])))
+        cells = [f"{float(r['wavelength']) / 0.3:.3g}"]
+        for dof in ("heave", "pitch"):
+            a, b = float(r[f"{dof}_amplitude"]), float(near[f"{dof}_amplitude"])
+            cells += [f"{a:.3g}", f"{b:.3g}", f"{100 * (a / b - 1):+.1f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    text = "\n".join(lines) + "\n"
+    (RESULTS / f"{tag}_table.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
