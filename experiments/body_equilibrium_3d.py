@@ -8,7 +8,8 @@ Targets as in 2D: heave drift below 1 % of the draft, roll and pitch below 0.2°
 box is held for that long while the fluid settles around it (``body.release``) and the drifts are measured
 after the release. Writes results/body_equilibrium_3d.json (``_dx<DX>`` for another spacing,
 ``_release<T>`` with a release time) and the run file.
-Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release]]]]``.
+``shifting`` sets ``sph.shifting`` (``_shift<A>`` in the names).
+Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]]``.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ ramp_periods = 0.0
 [sph]
 dx = {dx}
 h_factor = 2.0
+shifting = {shifting}
 threads = {threads}
 [run]
 periods = {periods}
@@ -61,14 +63,14 @@ fit_periods = 1.0
 """
 
 
-def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0):
+def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0):
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
     scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads,
-                                                      release=release)))
+                                                      release=release, shifting=shifting)))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
-    name += f"_release{release:g}" if release > 0 else ""
+    name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -84,7 +86,7 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     t, motion = data["time"], data["motion"]
     heave = motion[:, 1] - y0
     free = t >= release
-    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
+    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "shifting": shifting, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
                "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / DRAFT),
                "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3])))),
                "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4])))),
@@ -97,4 +99,5 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
 if __name__ == "__main__":
     args = sys.argv[1:]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
-         int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0)
+         int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
+         float(args[4]) if len(args) > 4 else 0.0)

@@ -51,6 +51,28 @@ def test_shift_restores_a_displaced_particle_and_spares_the_lattice_and_the_surf
     assert shift[top, 0] < -0.001 and abs(shift[top, 1]) < 0.05 * abs(shift[top, 0])
 
 
+def test_shift_never_pushes_fluid_into_a_gap_of_the_wall():
+    """A missing particle in the bed's top row is a low-concentration spot that draws its neighbours; the
+    shift's component towards the wall (along the W-weighted mean direction of the wall neighbours) is
+    removed, so the fluid right above the gap does not sink into it (the guard that keeps an orbiting
+    bed's fluid out of its lattice)."""
+    particles, params = _tank(0.8, 0.4)
+    wall = np.flatnonzero(particles.kind == WALL)
+    top_row = wall[np.isclose(particles.pos[wall, 1], particles.pos[wall, 1].max())]
+    gap = top_row[np.argmin(np.abs(particles.pos[top_row, 0] - 0.41))]
+    keep = np.ones(particles.n, dtype=bool)
+    keep[gap] = False
+    fields = ("pos", "vel", "rho", "pressure", "mass", "kind", "acc", "normal", "group")
+    solver = Solver(Particles(**{f: getattr(particles, f)[keep] for f in fields}), params)
+    shift = _shift_of(solver)
+    fluid = solver.kind == FLUID
+    near = fluid & (np.abs(solver.x[:, 0] - 0.41) < 3 * DX) & (solver.x[:, 1] < -0.4 + 3 * DX)
+    above = fluid & (np.abs(solver.x[:, 0] - 0.41) < 0.1 * DX) & (solver.x[:, 1] < -0.4 + 2 * DX)
+    assert near.sum() >= 6 and above.sum() == 2
+    assert np.abs(shift[near]).max() > 1e-3  # the gap is felt by its neighbours ...
+    assert np.all(shift[above, 1] > -1e-12)   # ... but the fluid right above it does not sink into it
+
+
 def test_still_water_stays_still_with_shifting():
     particles, params = _tank(1.0, 0.4)
     solver = Solver(particles, params)

@@ -103,6 +103,9 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
         d0 = 0.0
         d1 = 0.0
         d2 = 0.0
+        w0 = 0.0
+        w1 = 0.0
+        w2 = 0.0
         for k in range(nb_start[i], nb_start[i + 1]):
             j = nb_list[k]
             r0 = min_image(x[i, 0] - x[j, 0], period[0])
@@ -116,7 +119,11 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
             d0 += f * r0
             d1 += f * r1
             d2 += f * r2
-            if kind[j] == FLUID and shepard[j] < SURFACE_SUM and w > 0.0:
+            if kind[j] != FLUID:
+                w0 += w * r0
+                w1 += w * r1
+                w2 += w * r2
+            elif shepard[j] < SURFACE_SUM and w > 0.0:
                 near = True
                 n0 += w * normal[j, 0]
                 n1 += w * normal[j, 1]
@@ -134,6 +141,17 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
                 d0 -= dn * n0
                 d1 -= dn * n1
                 d2 -= dn * n2
+        # never towards a wall: a gap in a moving wall's lattice is no place for fluid
+        ww = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+        if ww > 0.0:
+            w0 /= ww
+            w1 /= ww
+            w2 /= ww
+            dw = d0 * w0 + d1 * w1 + d2 * w2
+            if dw < 0.0:
+                d0 -= dw * w0
+                d1 -= dw * w1
+                d2 -= dw * w2
         size = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
         if size > cap:
             d0 *= cap / size
