@@ -8,13 +8,16 @@ zone, steady start; free-slip hull, α = 0.002, where the forced-heave radiation
 RAO window and divided by the incident amplitude measured without the body; reference:
 ``fsiwave.theory.bem2d.section_rao(...).exciting_force`` (direct diffraction, deep-water incident wave).
 
-Writes ``results/rao_box_excitation/`` (the sweep) and ``results/rao_box_excitation.md``.
-Run: ``cd experiments && python rao_box_excitation.py``.
+Writes ``results/rao_box_excitation/`` (the sweep) and ``results/rao_box_excitation.md``; with
+``--tank-length L`` (m) the pedal tank holds the fewest whole wavelengths reaching L instead of 2 m, the
+relaxation zone grows with it (the body keeps half a wavelength to the zone) and the names get ``_L<L>``.
+Run: ``cd experiments && python rao_box_excitation.py [--tank-length L] [--wavelengths 0.9,1.2]``.
 """
 
 from __future__ import annotations
 
 import math
+import sys
 import warnings
 from pathlib import Path
 
@@ -37,9 +40,16 @@ def main():
 
     os.chdir(HERE)
     ensure_hull()
-    out = RESULTS / "rao_box_excitation"
+    settings, tag = list(SETTINGS), ""
+    if "--tank-length" in sys.argv:
+        length = float(sys.argv[sys.argv.index("--tank-length") + 1])
+        settings.append(f"tank.length={length}")
+        tag = f"_L{length:g}"
+    if "--wavelengths" in sys.argv:
+        settings.append(f"sweep.wavelengths=[{sys.argv[sys.argv.index('--wavelengths') + 1]}]")
+    out = RESULTS / f"rao_box_excitation{tag}"
     args = ["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2", "--quiet"]
-    for s in SETTINGS:
+    for s in settings:
         args += ["--set", s]
     code = cli(args)
     if code != 0:
@@ -68,7 +78,7 @@ def main():
                       f"{dphi:+.0f}"]
         lines.append("| " + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
-    (RESULTS / "rao_box_excitation.md").write_text(text)
+    (RESULTS / f"rao_box_excitation{tag}.md").write_text(text)
     print(text)
 
 

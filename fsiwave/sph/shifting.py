@@ -38,6 +38,12 @@ MAX_SHIFT = 0.1
 """Largest shift in one step, in particle spacings."""
 
 
+@numba.njit(cache=True, inline="always")
+def _separation(x, i, j, period):
+    """r_ij = r_i - r_j (m), minimum image on the periodic axes x and z."""
+    return (min_image(x[i, 0] - x[j, 0], period[0]), x[i, 1] - x[j, 1], min_image(x[i, 2] - x[j, 2], period[2]))
+
+
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
 def surface_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, shepard, normal):
     """Shepard sum (dimensionless) and the unit outward normal -grad C/|grad C| of every fluid particle
@@ -61,9 +67,7 @@ def surface_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, shepard, 
         g2 = 0.0
         for k in range(nb_start[i], nb_start[i + 1]):
             j = nb_list[k]
-            r0 = min_image(x[i, 0] - x[j, 0], period[0])
-            r1 = x[i, 1] - x[j, 1]
-            r2 = min_image(x[i, 2] - x[j, 2], period[2])
+            r0, r1, r2 = _separation(x, i, j, period)
             q = math.sqrt(r0 * r0 + r1 * r1 + r2 * r2) * inv_h
             c += sig * kernel_w(q, kern)
             f = sig_f * kernel_f(q, kern)
@@ -108,9 +112,7 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
         w2 = 0.0
         for k in range(nb_start[i], nb_start[i + 1]):
             j = nb_list[k]
-            r0 = min_image(x[i, 0] - x[j, 0], period[0])
-            r1 = x[i, 1] - x[j, 1]
-            r2 = min_image(x[i, 2] - x[j, 2], period[2])
+            r0, r1, r2 = _separation(x, i, j, period)
             q = math.sqrt(r0 * r0 + r1 * r1 + r2 * r2) * inv_h
             w = sig * kernel_w(q, kern)
             ratio = w * inv_wdx
