@@ -14,11 +14,12 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
 Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAME: h2, h2_dx01, h2_alpha002,
-h2_freeslip, h2_freeslip_alpha002) (``--run`` computes
+h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4) (``--run`` computes
 missing points, with 2 local workers; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
-only; ``h2_freeslip_alpha002`` with α = 0.002 too) and writes
+only; ``h2_freeslip_alpha002`` with α = 0.002 too; ``..._L4`` in a pedal tank of at least 4 m instead of
+2 m) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -42,11 +43,14 @@ VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip": ["sph.h_factor=2.0", 'body.slip="free-slip"', "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
-                                     "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
+                                     "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            "h2_freeslip_alpha002_L4": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
+                                        "tank.length=4.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
-                  "h2_freeslip_alpha002": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002"}
+                  "h2_freeslip_alpha002": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002",
+                  "h2_freeslip_alpha002_L4": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m"}
 
 
 def use_variant(name: str):
