@@ -86,6 +86,7 @@ CLI_CASES = [
     CliCase("--set", "zero run length", _tank("run.periods=0"), "run.periods: must be > 0"),
     CliCase("--set", "negative viscosity", _tank("sph.alpha=-0.1"), "sph.alpha: must be >= 0"),
     CliCase("--set", "CFL number above 1", _tank("sph.cfl=1.5"), "sph.cfl: must be <= 1"),
+    CliCase("--set", "negative shifting", _tank("sph.shifting=-1"), "sph.shifting: must be >= 0"),
     CliCase("--set", "negative thread count", _tank("sph.threads=-1"), "sph.threads: must be >= 0"),
     CliCase("--set", "non-finite number", _tank("sph.dx=nan"), "sph.dx: must be finite"),
     CliCase("--set", "unknown enum value", _tank("wave.mode=shallow"), "wave.mode: must be one of"),
@@ -137,6 +138,10 @@ CLI_CASES = [
             "body.x: body at x = 5 m is outside"),
     CliCase("mesh", "unknown degree of freedom", _tank('body.mesh="{tmp}/box.stl"', *BODY, "body.dofs=['heave', 'bob']"),
             "body.dofs: unknown degree of freedom 'bob'"),
+    CliCase("mesh", "unknown hull wall condition", _tank('body.mesh="{tmp}/box.stl"', *BODY, 'body.slip="sticky"'),
+            "body.slip: must be one of"),
+    CliCase("mesh", "negative release time", _tank('body.mesh="{tmp}/box.stl"', *BODY, "body.release=-1"),
+            "body.release: must be >= 0"),
     # command-line arguments
     CliCase("CLI", "unknown option", ("tank", "--bogus"), "unrecognized arguments: --bogus"),
     CliCase("CLI", "unknown command", ("wavepool",), "invalid choice"),

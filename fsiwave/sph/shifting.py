@@ -16,8 +16,11 @@ particles pair up and pass through a slowly moving bed (docs/sph.md). At the fre
 support is cut, so the concentration gradient there is no sign of disorder: free-surface particles
 (Shepard sum sum_j V_j W_ij below ``SURFACE_SUM``) and their neighbours shift only along the surface (the
 component along the surface normal, the W-weighted mean of the surface particles' -grad C directions, is
-removed); isolated particles (sum below ``SPLASH_SUM``) do not shift. A shift is capped at ``MAX_SHIFT``
-dx. Positions move; velocities, densities and masses are left as they are.
+removed); isolated particles (sum below ``SPLASH_SUM``) do not shift. A shift never points towards a
+wall: its component along the W-weighted mean direction from the wall neighbours is removed when it is
+negative (a gap in a moving bed's lattice is a low-concentration spot that would draw fluid into the
+bed). A shift is capped at ``MAX_SHIFT`` dx. Positions move; velocities, densities and masses are left
+as they are.
 """
 
 import math
