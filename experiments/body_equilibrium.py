@@ -4,9 +4,11 @@ Box 0.32 m x 0.2 m (x, y), draft 0.1 m, G at mid-height, heave and pitch free, i
 tank 2.0 m long and 0.4 m deep, dx = 0.02 m, for 3 s.  Targets: heave drift below 1 % of the
 draft, pitch below 0.2 degrees.  Runs the given artificial viscosities (default 0.02 and 0.1);
 writes experiments/results/body_equilibrium_<alpha>.json.
-Usage: python experiments/body_equilibrium.py [--dx DX] [--h-factor H] [--release T] [t_end [alpha ...]]; a
+Usage: python experiments/body_equilibrium.py [--dx DX] [--h-factor H] [--release T] [--shifting A]
+[t_end [alpha ...]]; a
 run with --dx or --h-factor writes body_equilibrium_<alpha>_dx<DX>_h<H>.json (``_release<T>`` added when the
-body is held for the first T seconds while the fluid settles; drifts are then measured after the release).
+body is held for the first T seconds while the fluid settles; drifts are then measured after the release;
+``--shifting A`` sets ``SPHParams.shifting`` and adds ``_shift<A>``).
 """
 
 import json
@@ -22,9 +24,9 @@ from body_tank import box_polygon, run, still_tank  # noqa: E402
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
 
-def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0):
+def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=0.0):
     particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=dx, length=2.0, depth=0.4, draft=draft,
-                                         cog=(0.0, 0.1), alpha=alpha, h_factor=h_factor)
+                                         cog=(0.0, 0.1), alpha=alpha, h_factor=h_factor, shifting=shifting)
     body.release_time = release
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=20)
@@ -34,7 +36,7 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0):
     heave = motion[:, 1] - y0
     pitch = np.degrees(motion[:, 4])
     energy = solver.energy()
-    return {"alpha": alpha, "t_end": t_end, "release": release, "dx": dx, "h_factor": params.h_factor, "particles": int(particles.n), "steps": int(solver.n_steps),
+    return {"alpha": alpha, "t_end": t_end, "release": release, "shifting": shifting, "dx": dx, "h_factor": params.h_factor, "particles": int(particles.n), "steps": int(solver.n_steps),
             "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / draft),
             "max_abs_pitch_deg": float(np.max(np.abs(pitch[free]))),
             "mean_Fy_over_weight": float(np.mean(force[t > 0.2, 1]) / (body.mass * 9.81)),
@@ -53,10 +55,16 @@ if __name__ == "__main__":
         release = float(args[k + 1])
         del args[k:k + 2]
         suffix += f"_release{release:g}"
+    shifting = 0.0
+    if "--shifting" in args:
+        k = args.index("--shifting")
+        shifting = float(args[k + 1])
+        del args[k:k + 2]
+        suffix += f"_shift{shifting:g}"
     t_end = float(args[0]) if args else 3.0
     alphas = [float(a) for a in args[1:]] or [0.02, 0.1]
     for alpha in alphas:
-        r = case(alpha, t_end, dx=dx, h_factor=h_factor, release=release)
+        r = case(alpha, t_end, dx=dx, h_factor=h_factor, release=release, shifting=shifting)
         RESULTS.mkdir(exist_ok=True)
         (RESULTS / f"body_equilibrium_{alpha:g}{suffix}.json").write_text(json.dumps(r, indent=1))
         print(f"alpha={r['alpha']}: max|heave|/draft = {r['max_abs_heave_over_draft']:.4f} (target < 0.01), "

@@ -27,14 +27,14 @@ def box_polygon(breadth: float, height: float) -> np.ndarray:
 def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | None = None, alpha: float = 0.02,
                delta: float = 0.1, dofs=("heave", "pitch"), headroom: float = 0.3, threads=None,
                heave_offset: float = 0.0, pitch_offset: float = 0.0, slip: str = "no-slip", h_factor=None,
-               **body_kwargs):
+               shifting: float = 0.0, **body_kwargs):
     """Particles, solver parameters and the body of a periodic still-water tank (SI units).
 
     ``mesh`` and ``body_kwargs`` go to ``body_from_config`` (dim = 2); the body is placed at
     ``x_body`` (default mid-tank) at its equilibrium; fluid particles inside the hull (clearance
     dx/4 from its surface) are removed.  ``heave_offset`` (m) releases the body that far above
     (negative: below) its equilibrium and ``pitch_offset`` (rad) turns it about G; ``h_factor`` (h / dx) None
-    keeps the library's smoothing length.  Returns (particles, params, body).
+    keeps the library's smoothing length; ``shifting`` is ``SPHParams.shifting``.  Returns (particles, params, body).
     """
     smoothing = {} if h_factor is None else {"h_factor": float(h_factor)}
     x_body = length / 2 if x_body is None else x_body
@@ -53,7 +53,7 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
     particles = _tank_around(body, dx, length, depth, layers, c0)
     params = SPHParams(dim=2, dx=dx, c0=c0, alpha=alpha, delta=delta, gravity=(0.0, -G),
                        domain_min=(0.0, -depth - layers * dx - dx), domain_max=(length, headroom),
-                       periodic=(True, False), threads=threads, slip=slip, **smoothing)
+                       periodic=(True, False), threads=threads, slip=slip, shifting=shifting, **smoothing)
     return particles, params, body
 
 
