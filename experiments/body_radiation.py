@@ -6,6 +6,8 @@ least squares over periods 2-3 as F = F_s sin ωt + F_c cos ωt; linear theory g
 F = (-C33 + ω² A33) ξ - B33 dξ/dt with A33, B33 from fsiwave.theory.bem2d in the same depth.
 Writes experiments/results/body_radiation.json (``_a<alpha>_dx<DX>_h<H>[_free-slip]`` for other settings).
 Usage: python experiments/body_radiation.py [omega [alpha]] [--dx DX] [--h-factor H] [--slip free-slip]
+[--rao-box]; ``--rao-box`` forces the box of ``rao_box_sweep.py`` instead (0.3 m x 0.16 m, draft 0.08 m,
+water 0.3 m deep; names get ``_raobox_w<omega>``).
 """
 
 import json
@@ -64,6 +66,10 @@ if __name__ == "__main__":
     (dx, h_factor, suffix), argv = options(sys.argv[1:])
     slip, slip_suffix, argv = slip_option(argv)
     suffix += slip_suffix
+    if "--rao-box" in argv:
+        argv.remove("--rao-box")
+        BEAM, HEIGHT, DRAFT, DEPTH = 0.3, 0.16, 0.08, 0.3
+        suffix += f"_raobox_w{float(argv[0]) if argv else 6.7:g}"
     values = [float(a) for a in argv[:2]]
     if suffix and len(values) > 1:
         suffix = f"_a{values[1]:g}" + suffix
