@@ -244,3 +244,17 @@ def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monke
     assert (out / "rao.png").stat().st_size > 0
     assert main(["rao", "--config", str(scene), "--out", str(out), "--quiet"]) == 0
     assert len(calls) == 2  # the rerun finds both points stored
+
+
+def test_narrow_relaxation_zone_is_warned_about():
+    """The 2 m tank of the box sweep leaves 0.9 m of zone at λ = 1.2 m (warned: its heave exciting force
+    came out 18 % low); the 4.8 m tank leaves 3.3 m (no warning)."""
+    import warnings
+
+    from fsiwave.commands.rao import warn_if_narrow_zone
+
+    with pytest.warns(UserWarning, match="tank.length: the pedal tank of 2.4 m leaves a relaxation zone 0.9 m"):
+        assert warn_if_narrow_zone(2.4, 0.45, 1.2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert not warn_if_narrow_zone(4.8, 1.65, 1.2)

@@ -36,6 +36,7 @@ import dataclasses
 import math
 import sys
 import time as wallclock
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -138,6 +139,19 @@ def _separation_probes(x_b, half_body, k_r, depth):
     return left + right
 
 
+def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> bool:
+    """Warn (and return True) when a pedal RAO tank of ``length`` (m) leaves a relaxation zone of
+    ``half_width`` (m) narrower in all than one ``wavelength`` (m): measured on the 0.3 m box
+    (docs/rao.md), such a zone (0.75 λ) returns enough of the body's scattered wave to put the heave
+    exciting force 18 % low, while one 2.75 λ wide gets it within 5 %."""
+    if 2.0 * half_width >= wavelength:
+        return False
+    warnings.warn(f"tank.length: the pedal tank of {length:.4g} m leaves a relaxation zone {2 * half_width:.3g} m "
+                  f"wide, under one wavelength ({wavelength:.3g} m): part of the body's scattered wave comes back; "
+                  "a tank of at least three wavelengths plus the hull is advised", stacklevel=3)
+    return True
+
+
 def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True, records_dir=None) -> dict:
     """Run one RAO point (body-free run, then the run with the body) and return its results.
 
@@ -180,6 +194,8 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     zone = 0.0
     if point.method == "pedal":
         zone = 0.5 * length - half_body - 0.5 * fig["wavelength"] if relaxation else 0.0
+        if relaxation:
+            warn_if_narrow_zone(length, zone, fig["wavelength"])
     zone_centre = (x_b + 0.5 * length) % length
 
     def tank_scene(with_body: bool):
