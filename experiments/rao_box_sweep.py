@@ -14,12 +14,12 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
 Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAME: h2, h2_dx01, h2_alpha002,
-h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4) (``--run`` computes
-missing points, with 2 local workers; without it only the stored points are collected; a variant runs
+h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4, h2_freeslip_alpha002_L4_ka024) (``--run`` computes
+missing points, with 2 local workers or ``RAO_WORKERS``; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
 only; ``h2_freeslip_alpha002`` with α = 0.002 too; ``..._L4`` in a pedal tank of at least 4 m instead of
-2 m) and writes
+2 m; ``..._L4_ka024`` at half the steepness, ka = 0.024) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
 import warnings
 from pathlib import Path
@@ -45,12 +46,17 @@ VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip_alpha002": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
                                      "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip_alpha002_L4": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
-                                        "tank.length=4.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
+                                        "tank.length=4.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            "h2_freeslip_alpha002_L4_ka024": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
+                                              "tank.length=4.0", "sweep.steepness=0.0075",
+                                              "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
                   "h2_freeslip_alpha002": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002",
-                  "h2_freeslip_alpha002_L4": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m"}
+                  "h2_freeslip_alpha002_L4": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m",
+                  "h2_freeslip_alpha002_L4_ka024": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m, "
+                                                   "ka = 0.024"}
 
 
 def use_variant(name: str):
@@ -76,7 +82,7 @@ def run_sweeps(methods=("pedal", "paddle")):
     for method in methods:
         out, overrides = SWEEPS[method]
         args = ["rao", "--config", str(HERE / "rao_box.toml"), "--out", str(out), "--method", method,
-                "--workers", "2", "--quiet"]
+                "--workers", os.environ.get("RAO_WORKERS", "2"), "--quiet"]
         for o in overrides:
             args += ["--set", o]
         code = main(args)
@@ -108,8 +114,6 @@ def wrap(deg):
 
 
 def main():
-    import os
-
     os.chdir(HERE)
     ensure_hull()
     variant = sys.argv[sys.argv.index("--variant") + 1] if "--variant" in sys.argv else ""
@@ -160,7 +164,8 @@ def main():
     points = [RAOPoint(**{c: r[c] for c in CSV_COLUMNS}) for r in rows] + reference
     write_rao_csv(RESULTS / f"rao_box{tag}.csv", points)
     plot_rao(points, BODY_LENGTH, path=RESULTS / f"rao_box{tag}.png", reference_methods=("bem2d", "bem2d-pedal"),
-             title=f"2D box barge, water 0.3 m deep, {VARIANT_TITLES[variant]}, ka = 0.047")
+             title=f"2D box barge, water 0.3 m deep, {VARIANT_TITLES[variant]}"
+                   + ("" if "ka =" in VARIANT_TITLES[variant] else ", ka = 0.047"))
     header = ["method", "λ/L", "T (s)", "heave", "ref", "err %", "Δφ (°)", "pitch", "ref", "err %", "Δφ (°)",
               "a_inc (mm)", "a_inc vs target %", "returned %", "fit resid.", "steady", "particles",
               "particle-steps", "wall (s)"]
