@@ -46,21 +46,12 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=
 
 
 if __name__ == "__main__":
-    from body_tank import options
+    from body_tank import float_option, options
 
     (dx, h_factor, suffix), args = options(sys.argv[1:])
-    release = 0.0
-    if "--release" in args:
-        k = args.index("--release")
-        release = float(args[k + 1])
-        del args[k:k + 2]
-        suffix += f"_release{release:g}"
-    shifting = 0.0
-    if "--shifting" in args:
-        k = args.index("--shifting")
-        shifting = float(args[k + 1])
-        del args[k:k + 2]
-        suffix += f"_shift{shifting:g}"
+    release, release_suffix, args = float_option(args, "--release", "release")
+    shifting, shifting_suffix, args = float_option(args, "--shifting", "shift")
+    suffix += release_suffix + shifting_suffix
     t_end = float(args[0]) if args else 3.0
     alphas = [float(a) for a in args[1:]] or [0.02, 0.1]
     for alpha in alphas:

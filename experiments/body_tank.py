@@ -108,6 +108,18 @@ def options(argv):
     return (dx, h_factor, suffix), argv
 
 
+def float_option(argv, flag: str, tag: str, default: float = 0.0):
+    """Split ``flag VALUE`` (a number) off a script's arguments: (value, file-name suffix ``_<tag><value>``
+    or empty when the flag is absent, remaining arguments)."""
+    argv = list(argv)
+    if flag not in argv:
+        return default, "", argv
+    k = argv.index(flag)
+    value = float(argv[k + 1])
+    del argv[k:k + 2]
+    return value, f"_{tag}{value:g}", argv
+
+
 def slip_option(argv):
     """Split ``--slip no-slip|free-slip`` off a script's arguments: (slip, file-name suffix, remaining
     arguments); the default is no-slip with an empty suffix."""
