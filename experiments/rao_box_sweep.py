@@ -47,9 +47,10 @@ VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
                                      "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip_alpha002_L4": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
                                         "tank.length=4.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
+            # the first three points were run first; the others were appended (a point is keyed by its place)
             "h2_freeslip_alpha002_L4_ka024": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
                                               "tank.length=4.0", "sweep.steepness=0.0075",
-                                              "sweep.wavelengths=[0.9, 1.2, 1.5]"]}
+                                              "sweep.wavelengths=[0.9, 1.2, 1.5, 0.75, 1.05, 1.35, 1.65, 1.8]"]}
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
