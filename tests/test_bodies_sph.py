@@ -87,3 +87,15 @@ def test_heave_free_decay_period_matches_linear_theory():
     first = np.abs(y[(t > crossings[0]) & (t < crossings[1])]).max()
     second = np.abs(y[(t > crossings[1]) & (t < crossings[2])]).max()
     assert second < first < 0.2 * DRAFT
+
+
+def test_free_slip_hull_radiates_like_linear_theory(tmp_path):
+    """Forced heave (5 mm at ω = 6.7 rad/s, 3 periods) of the 0.32 × 0.2 m box, draft 0.1 m, in 0.4 m of
+    water at h = 2 dx: with a free-slip hull the heave added mass and radiation damping are those of the
+    2D potential-flow solver (measured +3.2 % and +2.8 %, docs/bodies.md); a no-slip hull's viscous layer
+    adds 23 % to the damping at α = 0.01, which is why `body.slip` exists."""
+    from body_radiation import main as forced_heave
+
+    result = forced_heave(6.7, 0.002, dx=DX, h_factor=2.0, slip="free-slip", out=tmp_path / "radiation.json")
+    assert abs(result["sph_A33"] / result["bem_A33"] - 1) < 0.06, result
+    assert abs(result["sph_B33"] / result["bem_B33"] - 1) < 0.06, result
