@@ -26,8 +26,8 @@ RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
 def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=0.0):
     particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=dx, length=2.0, depth=0.4, draft=draft,
-                                         cog=(0.0, 0.1), alpha=alpha, h_factor=h_factor, shifting=shifting)
-    body.release_time = release
+                                         cog=(0.0, 0.1), alpha=alpha, h_factor=h_factor, shifting=shifting,
+                                         release_time=release)
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=20)
     wall = time.time() - start

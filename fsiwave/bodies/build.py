@@ -140,7 +140,8 @@ def _warn_if_thin(outline, dx: float, h_over_dx: float):
 def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs=("heave", "pitch"), spring=None,
                      dim: int = 2, dx: float = 0.01, rho0: float = 1000.0, *, z: float = 0.0,
                      radii_of_gyration=None, tank=None, n_layers=None, h_over_dx: float = 1.3, g: float = GRAVITY,
-                     prescribed=None, section_axis: str = "z", group: int = 0, name: str | None = None) -> RigidBody:
+                     prescribed=None, section_axis: str = "z", group: int = 0, name: str | None = None,
+                     release_time: float = 0.0) -> RigidBody:
     """Build a floating rigid body at its hydrostatic equilibrium, ready to be a solver driven group.
 
     ``mesh``: a mesh file (STL/OBJ/PLY, tank axes, metres), a hull metadata ``.toml`` file
@@ -157,7 +158,8 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
     layers (default covers 2h at h = ``h_over_dx`` dx); ``radii_of_gyration``: dict roll/pitch/
     yaw (m) about G (default: uniform solid); ``tank``: (lo, hi) corners of the fluid domain
     (m) that the body must lie in; ``prescribed``: callable t -> (disp6, vel6, acc6), e.g.
-    :class:`ForcedOscillation`.  The returned body has ``hydrostatics`` (the
+    :class:`ForcedOscillation`; ``release_time``: s the body is held at its initial pose (see
+    :class:`RigidBody`).  The returned body has ``hydrostatics`` (the
     :class:`Equilibrium`) and ``outline`` (polygon in 2D, mesh in 3D) attributes; after
     concatenating its ``particles()`` into the scene call ``place_indices(start)``.
     """
@@ -258,7 +260,7 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
     position = eq.cog_position + np.array([x, 0.0, z if dim == 3 else 0.0])
     body = RigidBody(layout, cog=cog3, mass=mass, inertia=inertia, position=position, rotation=eq.rotation,
                      dim=dim, dofs=dofs, springs=_springs(spring), prescribed=prescribed, gravity=g, rho0=rho0,
-                     group=group, name=label)
+                     group=group, name=label, release_time=release_time)
     body.hydrostatics = eq
     body.outline = outline
     if tank is not None:

@@ -192,10 +192,9 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     config = config.with_values(probe_values)
 
     zone = 0.0
-    if point.method == "pedal":
-        zone = 0.5 * length - half_body - 0.5 * fig["wavelength"] if relaxation else 0.0
-        if relaxation:
-            warn_if_narrow_zone(length, zone, fig["wavelength"])
+    if point.method == "pedal" and relaxation:
+        zone = 0.5 * length - half_body - 0.5 * fig["wavelength"]
+        warn_if_narrow_zone(length, zone, fig["wavelength"])
     zone_centre = (x_b + 0.5 * length) % length
 
     def tank_scene(with_body: bool):

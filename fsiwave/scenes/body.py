@@ -79,6 +79,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
                                 dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=RHO0,
                                 z=0.5 * config.tank.width if dim == 3 else 0.0,  # 3D: on the tank's centreline
                                 n_layers=layers, h_over_dx=config.sph.h_factor, g=GRAVITY, group=group,
+                                release_time=cb.release,
                                 tank=((float(params.domain_min[0]), -h + dx) + ((0.0,) if dim == 3 else ()),
                                       (x_hi, math.inf) + ((config.tank.width,) if dim == 3 else ())))
     except ValueError as exc:
@@ -87,7 +88,6 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         known = {f.name for f in dataclasses.fields(cb)}
         raise ConfigError(f"body.{key if key in known else 'mesh'}: {text}") from None
     body.recorder = BodyRecorder(every=record_every)
-    body.release_time = float(cb.release)
 
     old = scene.particles
     keep = np.ones(old.n, dtype=bool)

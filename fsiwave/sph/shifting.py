@@ -94,6 +94,7 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
     sig = dx ** dim * kernel_sigma(kern, dim, h)
     sig_f = sig / (h * h)
     inv_wdx = 1.0 / (sig * kernel_w(dx * inv_h, kern))
+    w_zero = sig * kernel_w(0.0, kern)
     scale = beta * 4.0 * h * h
     cap = MAX_SHIFT * dx
     for i in numba.prange(n):
@@ -103,7 +104,7 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
         if kind[i] != FLUID or shepard[i] < SPLASH_SUM:
             continue
         near = shepard[i] < SURFACE_SUM
-        w_self = sig * kernel_w(0.0, kern) if near else 0.0
+        w_self = w_zero if near else 0.0
         n0 = w_self * normal[i, 0]
         n1 = w_self * normal[i, 1]
         n2 = w_self * normal[i, 2]

@@ -34,6 +34,7 @@ from . import equations as eq
 from .integrator import fluid_energies, kick, kick_drift
 from .neighbours import Grid, NeighbourLists, max_displacement2
 from .params import SPHParams
+from .shifting import apply_shift, shift_pass, surface_pass
 from .state import BODY, FLUID, MOVING, Particles
 
 _STATE_ARRAYS = ("x", "v", "a", "acc_w", "v_visc", "force", "x_build", "rho", "irho", "p", "m", "rho_t", "drho",
@@ -252,8 +253,6 @@ class Solver:
     def _shift(self, dt):
         """Particle shifting after the drift (fsiwave.sph.shifting) on the current Verlet lists, with
         CFL Ma = U_max dt / h from the largest fluid speed of the last step."""
-        from .shifting import apply_shift, shift_pass, surface_pass
-
         prm = self.params
         nb = self.nbl
         per = self.grid.period
