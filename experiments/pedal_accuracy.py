@@ -13,7 +13,9 @@ amplitude at mid-depth and near the surface against the pedal theory, wall time 
 Usage: ``python pedal_accuracy.py --only 0.1 --h-factor 2.0`` runs (and caches) one depth and smoothing
 length, ``--steep`` the steep case; without them every case is run (or read from the cache of
 ``pedal_common.run_case``) and experiments/results/pedal_accuracy.{csv,md} are written (``--no-steep``
-leaves the steep case out).
+leaves the steep case out). ``--lattice fixed`` runs the bed on the fixed lattice (``wave.bed_lattice``)
+and writes pedal_accuracy_fixed.{csv,md}; ``--lattice material`` (the table before that option existed)
+is the default.
 """
 
 import sys
@@ -35,16 +37,19 @@ HEADER = ["h_factor", "h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "partic
           "particle_steps_per_s"]
 
 
-STEEP_CASES = ((2.0, 0.10, 24, 0.042, 3.0, 2.0),)
-"""(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the run at ten particles per wave height (H/dx = 10.1,
-ka = 0.13, 6 720 particles, so only 3 periods: what the shared machine allowed)."""
+STEEP_CASES = ((2.0, 0.10, 24, 0.042, 3.0, 2.0), (2.0, 0.15, 36, 0.042, 3.0, 2.0))
+"""(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the runs at ten particles per wave height (H/dx = 10.1,
+ka = 0.13, 6 720 and 9 600 particles, so only 3 periods: what the shared machine allowed). At h/λ = 0.05 the
+same H/dx would need H/h = 0.84 (a wave at its breaking limit, far outside linear theory) or h/dx ≈ 100."""
 
 
-def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT):
+def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT, lattice="material"):
     """Run one steady-start case (smoothing length / dx = h_factor, h/λ = ratio, h/dx = n, wave steepness
-    2a/λ = steepness, over ``periods`` with the last ``fit`` fitted) and return its table row."""
+    2a/λ = steepness, over ``periods`` with the last ``fit`` fitted, bed particles ``lattice``) and return
+    its table row."""
     overrides = tank_overrides(ratio, n, periods=periods, ramp=0.0, fit=fit, amplitude_steepness=steepness)
     overrides += ["wave.start=steady", f"sph.h_factor={h_factor!r}"]
+    overrides += [f"wave.bed_lattice={lattice}"]
     scene, result, wall = run_case(overrides)
     k, h = 2 * np.pi, ratio
     theory = result.theory_amplitude
@@ -84,7 +89,7 @@ def markdown(rows):
     return "\n".join(lines) + "\n"
 
 
-def main(only=None, h_factors=H_FACTORS):
+def main(only=None, h_factors=H_FACTORS, lattice="material"):
     rows = []
     for h_factor, (ratio, resolutions) in ((f, c) for f in h_factors for c in CASES.items()):
         if only is not None and ratio not in only:
@@ -92,33 +97,35 @@ def main(only=None, h_factors=H_FACTORS):
         if h_factor == 2.0:
             resolutions = resolutions + FINE_CASES[ratio]
         for n in resolutions:
-            row = case(h_factor, ratio, n)
+            row = case(h_factor, ratio, n, lattice=lattice)
             rows.append(row)
             print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row), flush=True)
     if only is not None:
         return
     if "--no-steep" not in sys.argv:
         for spec in STEEP_CASES:
-            rows.append(case(*spec))
-    write_csv("pedal_accuracy", HEADER, rows)
+            rows.append(case(*spec, lattice=lattice))
+    name = "pedal_accuracy" + ("" if lattice == "material" else f"_{lattice}")
+    write_csv(name, HEADER, rows)
     text = ("# Pedal tank started in its steady wave: accuracy against the viscous linear theory\n\n"
             f"2D, λ = 1 m, 2a/λ = 0.01, ω̄ = 1 deep-water design, α = 0.01, δ = 0.1, Wendland, smoothing length "
             "h_sml = 1.3 dx (default) and 2 dx, "
-            f"{PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
+            f"bed lattice {lattice} (wave.bed_lattice), {PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
             "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory"
             + ("" if "--no-steep" in sys.argv else "; the last row: 2a/λ = "
                + ", ".join(f"{c[3]:g} ({c[4]:g} periods, fit over the last {c[5]:g})" for c in STEEP_CASES))
             + ".\n\n"
             + markdown(rows))
-    (RESULTS / "pedal_accuracy.md").write_text(text)
+    (RESULTS / f"{name}.md").write_text(text)
 
 
 if __name__ == "__main__":
     only = [float(v) for v in sys.argv[sys.argv.index("--only") + 1].split(",")] if "--only" in sys.argv else None
     factors = (tuple(float(v) for v in sys.argv[sys.argv.index("--h-factor") + 1].split(","))
                if "--h-factor" in sys.argv else H_FACTORS)
+    lattice = sys.argv[sys.argv.index("--lattice") + 1] if "--lattice" in sys.argv else "material"
     if "--steep" in sys.argv:
         for spec in STEEP_CASES:
-            print(case(*spec), flush=True)
+            print(case(*spec, lattice=lattice), flush=True)
         sys.exit(0)
-    main(only, factors)
+    main(only, factors, lattice)

@@ -25,9 +25,10 @@ CASES = ((0.05, 6), (0.10, 8))
 H_FACTOR = 2.0
 
 
-def run(ratio, n, variant):
+def run(ratio, n, variant, lattice="material"):
     """One case; returns (theory amplitude m, SPH amplitude m, probe spread, wall s)."""
-    over = tank_overrides(ratio, n, periods=6.0, ramp=0.0, fit=4.0) + [f"sph.h_factor={H_FACTOR!r}"]
+    over = tank_overrides(ratio, n, periods=6.0, ramp=0.0, fit=4.0) + [f"sph.h_factor={H_FACTOR!r}",
+                                                                        f"wave.bed_lattice={lattice}"]
     scene = build_scene(load_config(overrides=over + ["wave.start=steady"]))
     d = scene.theory
     if variant == "vertical-bed":
@@ -48,16 +49,26 @@ def run(ratio, n, variant):
     return theory, result.mean_amplitude, result.probe_spread, time.perf_counter() - start
 
 
-def main(variants=("circle", "vertical-bed", "free-slip")):
+def main(variants=("circle", "vertical-bed", "free-slip"), lattice="material", cases=CASES):
     rows = []
-    for ratio, n in CASES:
+    for ratio, n in cases:
         for variant in variants:
-            theory, sph, spread, wall = run(ratio, n, variant)
+            theory, sph, spread, wall = run(ratio, n, variant, lattice)
             rows.append([ratio, n, variant, theory * 1e3, sph * 1e3, 100 * (sph / theory - 1), 100 * spread, wall])
             print(rows[-1], flush=True)
-    write_csv("pedal_bed_coupling", ["h_over_lambda", "h_over_dx", "variant", "theory_mm", "sph_mm", "error_pct",
+    write_csv("pedal_bed_coupling" + ("" if lattice == "material" else f"_{lattice}"), ["h_over_lambda", "h_over_dx", "variant", "theory_mm", "sph_mm", "error_pct",
                                      "probe_spread_pct", "wall_s"], rows)
 
 
 if __name__ == "__main__":
-    main(tuple(sys.argv[1:]) or ("circle", "vertical-bed", "free-slip"))
+    args = sys.argv[1:]
+    options = {}
+    for flag in ("--lattice", "--cases"):
+        if flag in args:
+            i = args.index(flag)
+            options[flag] = args[i + 1]
+            del args[i:i + 2]
+    cases = CASES
+    if "--cases" in options:
+        cases = tuple((float(c.split(":")[0]), int(c.split(":")[1])) for c in options["--cases"].split(","))
+    main(tuple(args) or ("circle", "vertical-bed", "free-slip"), options.get("--lattice", "material"), cases)

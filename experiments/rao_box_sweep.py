@@ -14,12 +14,14 @@ Writes ``results/rao_box.csv`` (SPH rows then the reference rows, the sweep CSV 
 particle-steps and wall time of both runs, errors of |heave|/a and |pitch|/(ka) against the reference,
 phase differences, incident amplitude against target, the pedal tank's returned fraction).
 Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAME: h2, h2_dx01, h2_alpha002,
-h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4, h2_freeslip_alpha002_L4_ka024) (``--run`` computes
+h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4, h2_freeslip_alpha002_L4_ka024,
+h2_freeslip_alpha002_L4_ka024_fixedbed) (``--run`` computes
 missing points, with 2 local workers or ``RAO_WORKERS``; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
 only; ``h2_freeslip_alpha002`` with α = 0.002 too; ``..._L4`` in a pedal tank of at least 4 m instead of
-2 m; ``..._L4_ka024`` at half the steepness, ka = 0.024) and writes
+2 m; ``..._L4_ka024`` at half the steepness, ka = 0.024; ``..._fixedbed`` that on the fixed bed lattice, the
+default since ``wave.bed_lattice`` exists: every other variant ran on the material lattice) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -37,7 +39,8 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 HULL = HERE / "hulls_rao" / "box_030.stl"
-SWEEPS = {"pedal": (RESULTS / "rao_box", []), "paddle": (RESULTS / "rao_box_paddle", ["sweep.wavelengths=[0.9, 1.2]"])}
+SWEEPS = {"pedal": (RESULTS / "rao_box", ["wave.bed_lattice=material"]),
+          "paddle": (RESULTS / "rao_box_paddle", ["sweep.wavelengths=[0.9, 1.2]"])}
 # Variants (--variant NAME): other scheme settings, their points in results/rao_box[_paddle]_NAME
 VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_dx01": ["sph.h_factor=2.0", "sph.dx=0.01", "sweep.wavelengths=[0.9]"],
@@ -51,13 +54,19 @@ VARIANTS = {"h2": ["sph.h_factor=2.0", "sweep.wavelengths=[0.9, 1.2, 1.5]"],
             "h2_freeslip_alpha002_L4_ka024": ["sph.h_factor=2.0", "sph.alpha=0.002", 'body.slip="free-slip"',
                                               "tank.length=4.0", "sweep.steepness=0.0075",
                                               "sweep.wavelengths=[0.9, 1.2, 1.5, 0.75, 1.05, 1.35, 1.65, 1.8]"]}
+# All of the above ran on the material bed lattice, the default before wave.bed_lattice existed.
+VARIANTS = {name: ["wave.bed_lattice=material"] + extra for name, extra in VARIANTS.items()}
+VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"] = ["wave.bed_lattice=fixed"] + VARIANTS[
+    "h2_freeslip_alpha002_L4_ka024"][1:]
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
                   "h2_freeslip_alpha002": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002",
                   "h2_freeslip_alpha002_L4": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m",
                   "h2_freeslip_alpha002_L4_ka024": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m, "
-                                                   "ka = 0.024"}
+                                                   "ka = 0.024",
+                  "h2_freeslip_alpha002_L4_ka024_fixedbed": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, "
+                                                            "tank ≥ 4 m, ka = 0.024, fixed bed lattice"}
 
 
 def use_variant(name: str):

@@ -96,6 +96,13 @@ class PedalBottom(DrivenGroup):
     ``ramp`` start-up :class:`Ramp`. ``plate_length`` 0 = "continuous" bottom (each particle follows the
     orbit of its own mean x); > 0 = "segments": rigid plates of that length (m) starting at x = 0, each
     translating (no rotation) on the orbit of its centre. In 3D the motion is uniform across z.
+
+    ``lattice`` "material": the particles are the bed's material points and move on the full orbit (their
+    spacing along the bed stretches and shrinks with ∂χ/∂x). "fixed" (continuous bottom only): the
+    particles keep their mean x and move vertically with ζ, which is the bed's surface y = ζ(x, t) to first
+    order in the orbit, while the horizontal orbital velocity ∂χ/∂t is the surface velocity that
+    :meth:`surface_velocity` gives the viscous wall terms. A material lattice's stretching acts on the fluid
+    through the continuity equation over the whole kernel support, far thicker than the bed's Stokes layer.
     """
 
     x_b: complex = 0j
@@ -104,6 +111,7 @@ class PedalBottom(DrivenGroup):
     omega: float = 0.0
     ramp: Ramp = field(default_factory=Ramp)
     plate_length: float = 0.0
+    lattice: str = "material"
 
     def __post_init__(self):
         self.reference_pos = np.ascontiguousarray(self.reference_pos, dtype=float)
@@ -116,23 +124,40 @@ class PedalBottom(DrivenGroup):
             raise ValueError(f"omega and k: must be > 0, got omega = {self.omega}, k = {self.k}")
         if self.plate_length < 0:
             raise ValueError(f"plate_length: must be >= 0 m, got {self.plate_length}")
+        if self.lattice not in ("material", "fixed"):
+            raise ValueError(f"lattice: must be 'material' or 'fixed', got {self.lattice!r}")
+        if self.lattice == "fixed" and self.plate_length > 0:
+            raise ValueError("lattice: 'fixed' needs a continuous bottom (plate_length 0); rigid plates translate")
         x = self.reference_pos[:, 0]
         if self.plate_length > 0:
             self.phase_x = (segment_index(x, self.plate_length) + 0.5) * self.plate_length
         else:
             self.phase_x = x.copy()
 
-    def kinematics(self, t: float):
-        """Positions, velocities, accelerations (n, dim) of the bottom particles at time ``t`` (s)."""
+    def _ramped(self, t: float):
+        """Ramped orbit displacement, velocity, acceleration (n, 2) at time ``t`` (s)."""
         r, dr, ddr = self.ramp.factor(t)
         disp, vel, acc = pedal_displacement(self.phase_x, t, self.x_b, self.y_b, self.k, self.omega)
+        return r * disp, r * vel + dr * disp, r * acc + 2 * dr * vel + ddr * disp
+
+    def kinematics(self, t: float):
+        """Positions, velocities, accelerations (n, dim) of the bottom particles at time ``t`` (s)."""
+        disp, vel, acc = self._ramped(t)
+        axes = slice(0, 2) if self.lattice == "material" else slice(1, 2)
         pos = self.reference_pos.copy()
         v = np.zeros_like(pos)
         a = np.zeros_like(pos)
-        pos[:, :2] += r * disp
-        v[:, :2] = r * vel + dr * disp
-        a[:, :2] = r * acc + 2 * dr * vel + ddr * disp
+        pos[:, axes] += disp[:, axes]
+        v[:, axes] = vel[:, axes]
+        a[:, axes] = acc[:, axes]
         return pos, v, a
+
+    def surface_velocity(self, t: float):
+        """Velocity (n, dim) m/s of the bed's surface at the particles at time ``t`` (s): the full orbital
+        velocity (∂χ/∂t, ∂ζ/∂t), whatever the lattice."""
+        v = np.zeros_like(self.reference_pos)
+        v[:, :2] = self._ramped(t)[1]
+        return v
 
     def orbit_extent(self) -> tuple[float, float]:
         """Largest horizontal and vertical excursion from the mean position (m): |x_b|, |y_b|."""

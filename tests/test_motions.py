@@ -1,5 +1,6 @@
 """Prescribed motions against closed forms: ramps, pedal orbits (continuous and plates), piston, flap."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -145,6 +146,24 @@ def test_pedal_3d_is_uniform_across_z():
     np.testing.assert_allclose(pos[:, :2], flat.kinematics(2.9)[0])
 
 
+def test_fixed_lattice_moves_vertically_and_reports_the_full_orbit_as_surface_velocity():
+    """lattice = "fixed": particles keep their mean x and follow ζ(x, t); the surface velocity is the
+    orbit's (∂χ/∂t, ∂ζ/∂t), the same as a material lattice's particle velocity."""
+    material = _bottom()
+    fixed = dataclasses.replace(material, lattice="fixed")
+    for t in (0.4, 1.7, 3.9):  # during and after the ramp
+        pos_m, vel_m, acc_m = material.kinematics(t)
+        pos_f, vel_f, acc_f = fixed.kinematics(t)
+        np.testing.assert_array_equal(pos_f[:, 0], material.reference_pos[:, 0])
+        np.testing.assert_array_equal(vel_f[:, 0], 0.0)
+        np.testing.assert_array_equal(acc_f[:, 0], 0.0)
+        np.testing.assert_allclose(pos_f[:, 1], pos_m[:, 1], atol=1e-15)
+        np.testing.assert_allclose(vel_f[:, 1], vel_m[:, 1], atol=1e-15)
+        np.testing.assert_allclose(acc_f[:, 1], acc_m[:, 1], atol=1e-15)
+        np.testing.assert_allclose(fixed.surface_velocity(t), vel_m, atol=1e-15)
+        np.testing.assert_allclose(material.surface_velocity(t), vel_m, atol=1e-15)
+
+
 def test_pedal_rejects_bad_input():
     with pytest.raises(ValueError, match="reference_pos"):
         PedalBottom(indices=np.arange(3), reference_pos=np.zeros(3), k=1.0, omega=1.0)
@@ -152,6 +171,11 @@ def test_pedal_rejects_bad_input():
         PedalBottom(indices=np.arange(2), reference_pos=np.zeros((3, 2)), k=1.0, omega=1.0)
     with pytest.raises(ValueError, match="omega"):
         PedalBottom(indices=np.arange(3), reference_pos=np.zeros((3, 2)), k=1.0, omega=0.0)
+    with pytest.raises(ValueError, match="lattice"):
+        PedalBottom(indices=np.arange(3), reference_pos=np.zeros((3, 2)), k=1.0, omega=1.0, lattice="eulerian")
+    with pytest.raises(ValueError, match="lattice"):
+        PedalBottom(indices=np.arange(3), reference_pos=np.zeros((3, 2)), k=1.0, omega=1.0, lattice="fixed",
+                    plate_length=0.25)
 
 
 def _paddle_particles(depth=0.5, n=11, x0=0.0):

@@ -63,17 +63,26 @@ def test_theory_gets_the_viscosity_the_sph_scheme_has():
 
 
 def test_orbit_phase_is_continuous_across_the_periodic_boundary():
-    scene = _scene("tank.length=4.0", "sph.dx=0.02", "output.probes_x=[1.0]")
-    motion = scene.driven[0]
-    ref = motion.reference_pos
-    pos, vel, _ = motion.kinematics(5 * scene.period)
-    first = np.isclose(ref[:, 0], 0.01)
-    last = np.isclose(ref[:, 0], 4.0 - 0.01)
-    # x = dx/2 and x = L - dx/2 are one spacing apart through the boundary: same orbit, phase shifted by k dx.
-    disp_first, disp_last = pos[first] - ref[first], pos[last] - ref[last]
-    k, dx = motion.k, 0.02
-    rot = np.array([[math.cos(k * dx), -math.sin(k * dx)], [math.sin(k * dx), math.cos(k * dx)]])
-    np.testing.assert_allclose(disp_last @ rot.T, disp_first, atol=1e-12)
+    for lattice in ("material", "fixed"):
+        scene = _scene("tank.length=4.0", "sph.dx=0.02", "output.probes_x=[1.0]", f"wave.bed_lattice={lattice}")
+        motion = scene.driven[0]
+        assert motion.lattice == lattice
+        ref = motion.reference_pos
+        t = 5 * scene.period
+        pos, vel, _ = motion.kinematics(t)
+        first = np.isclose(ref[:, 0], 0.01)
+        last = np.isclose(ref[:, 0], 4.0 - 0.01)
+        # x = dx/2 and x = L - dx/2 are one spacing apart through the boundary: same orbit, phase shifted by k dx.
+        k, dx = motion.k, 0.02
+        rot = np.array([[math.cos(k * dx), -math.sin(k * dx)], [math.sin(k * dx), math.cos(k * dx)]])
+        surface = motion.surface_velocity(t)
+        np.testing.assert_allclose(surface[last] @ rot.T, surface[first], atol=1e-12)
+        if lattice == "material":
+            disp_first, disp_last = pos[first] - ref[first], pos[last] - ref[last]
+            np.testing.assert_allclose(disp_last @ rot.T, disp_first, atol=1e-12)
+        else:  # only the height moves; it is the orbit's vertical component
+            np.testing.assert_array_equal(pos[:, 0], ref[:, 0])
+            np.testing.assert_allclose(vel[:, 1], surface[:, 1], atol=1e-15)
 
 
 def test_segments_are_plates_of_one_eighth_wavelength():
@@ -125,10 +134,10 @@ def test_reduced_pedal_tank_matches_linear_theory():
     reproduces the free-wave dispersion (δη/η ≈ 2 δω₀/ω₀ · (ω₀²/ω²)/(1 − ω₀²/ω²) ≈ 0.33 δω₀/ω₀), while at
     ω̄ = 1 (the deep-water design) the same dispersion error is amplified 2.5 times (docs/tank.md). The
     free wave of this scheme (h_sml = 1.3 dx) runs 8 % fast at this resolution (experiments/sph_dispersion.py),
-    worth 0.33 × 8 % ≈ 3 %; the horizontal bed motion couples into the under-resolved bottom layer a few %
-    more than the viscous theory's Stokes layer does (docs/tank.md). Measured: +4.2 %, probe spread 2.5 %;
-    the 8 % tolerance is about twice that. The volume and mean level are conservation checks independent
-    of the wave.
+    worth 0.33 × 8 % ≈ 3 %, and the under-resolved bottom layer passes on little of the viscous theory's
+    Stokes-layer effect (docs/tank.md, "Bed coupling"). Measured on the default fixed bed lattice: −3.7 %,
+    probe spread 5.7 % (on the material lattice +4.2 %, 2.5 %); the 8 % tolerance is about twice that. The
+    volume and mean level are conservation checks independent of the wave.
     """
     from fsiwave.simulation import Simulation
 

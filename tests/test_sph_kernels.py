@@ -154,7 +154,7 @@ def test_fast_loops_match_naive_twin(dim, kern, slip, body_slip):
     rho_w = rho_new.copy()
     v_visc = np.zeros((n, 3))
     irho = np.zeros(n)
-    eq.wall_pass(X, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, slip, body_slip, 0,
+    eq.wall_pass(X, V, V, rho_w, p, kind, A, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g, slip, body_slip, 0,
                  rho0, c0, gamma, v_visc, irho)
     a = np.zeros((n, 3))
     eq.momentum_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g,

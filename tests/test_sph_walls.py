@@ -92,3 +92,62 @@ def test_orbiting_bottom_returns_particles_and_keeps_the_fluid_inside():
     e = s.energy()
     assert e["wall_work"] > 0  # the orbiting bottom does work on the water
     assert np.all(np.isfinite(P.pos))
+
+
+class SlidingSurface:
+    """Wall particles that stay in place while the wall's surface slides at ``speed`` along x
+    (``surface_velocity``), or, with ``move_lattice``, particles that translate with the surface."""
+
+    def __init__(self, indices, reference_pos, speed, move_lattice=False):
+        self.indices = np.asarray(indices)
+        self.reference_pos = np.asarray(reference_pos, dtype=float).copy()
+        self.speed, self.move_lattice = speed, move_lattice
+
+    def _surface(self):
+        v = np.zeros_like(self.reference_pos)
+        v[:, 0] = self.speed
+        return v
+
+    def kinematics(self, t):
+        pos = self.reference_pos.copy()
+        if self.move_lattice:
+            pos[:, 0] = (pos[:, 0] + self.speed * t) % self.period
+            return pos, self._surface(), np.zeros_like(pos)
+        return pos, np.zeros_like(pos), np.zeros_like(pos)
+
+    def surface_velocity(self, t):
+        return self._surface()
+
+
+def _couette_startup(y, t, speed, height, nu, modes=200):
+    """Exact start-up Couette flow: bottom wall set sliding at ``speed`` at t = 0, top wall at rest."""
+    n = np.arange(1, modes + 1)[:, None]
+    series = np.sum(np.sin(n * np.pi * y / height) * np.exp(-(n * np.pi) ** 2 * nu * t / height ** 2) / n, axis=0)
+    return speed * (1 - y / height) - 2 * speed / np.pi * series
+
+
+def test_sliding_surface_drags_the_fluid_like_start_up_couette_flow():
+    """A bottom wall whose particles stay put but whose surface slides at U (``surface_velocity``) drives
+    the start-up Couette flow of the exact series solution, as a wall lattice translating at U does: the
+    surface velocity reaches the fluid through the no-slip viscous term alone. Measured: within 1.1 % of U
+    of the exact profile at νt/H² = 0.05 (both ways), 0.01 % of U apart; at rest the error would be 94 %."""
+    dx, height, length, speed, nu, t_end = 0.005, 0.1, 0.1, 0.05, 1e-3, 0.5
+    profiles = []
+    for move in (False, True):
+        parts, prm, _ = channel(length, height, dx, 1.0, slip="no-slip", alpha=0.0, nu=nu, threads=1)
+        bottom = np.flatnonzero((parts.kind != FLUID) & (parts.pos[:, 1] < 0))
+        parts.kind[bottom] = MOVING
+        wall = SlidingSurface(bottom, parts.pos[bottom], speed, move_lattice=move)
+        wall.period = length
+        solver = Solver(parts, prm, driven=[wall])
+        solver.advance(t_end)
+        p = solver.particles
+        fl = p.kind == FLUID
+        bins = np.clip((p.pos[fl, 1] / dx).astype(int), 0, int(height / dx) - 1)
+        profiles.append(np.bincount(bins, p.vel[fl, 0]) / np.bincount(bins))
+    y = (np.arange(profiles[0].size) + 0.5) * dx
+    exact = _couette_startup(y, t_end, speed, height, nu)
+    fixed, moving = profiles
+    assert np.max(np.abs(fixed - exact)) < 0.03 * speed, (fixed - exact) / speed
+    assert np.max(np.abs(fixed - moving)) < 0.002 * speed, (fixed - moving) / speed
+    assert fixed[0] > 0.6 * speed  # the first layer is dragged, not left behind the wall

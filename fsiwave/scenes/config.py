@@ -81,6 +81,10 @@ class WaveConfig:
     bottom: str = _key("continuous", "pedal bottom: continuous (every wall particle on its own orbit) or "
                        "segments (rigid plates)", choices=("continuous", "segments"))
     segments: int = _key(8, "number of rigid bottom plates per wavelength when bottom = segments")
+    bed_lattice: str = _key("fixed", "continuous bottom's particles: fixed (each keeps its mean x and moves "
+                            "vertically; the horizontal orbital velocity is the wall's surface velocity) or "
+                            "material (each moves on its orbit); segments always translate as rigid plates",
+                            choices=("fixed", "material"))
     ramp_periods: float = _key(3.0, "duration of the smooth start-up ramp of the wavemaker (periods)")
     pedal_diameter: float = _key(0.0, "prescribed circular pedal orbit diameter (m); 0 = designed from the "
                                  "amplitude (else the theory predicts the amplitude)")

@@ -146,7 +146,8 @@ def build(config: Config) -> Scene:
     steady = wave.start == "steady" and not still
     motion = PedalBottom(indices=bottom_indices, reference_pos=particles.pos[bottom_indices].copy(),
                          x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
-                         ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate)
+                         ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate,
+                         lattice=wave.bed_lattice if plate == 0 else "material")
     if steady:
         particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, RHO0, GRAVITY)
 

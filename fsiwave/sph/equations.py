@@ -106,13 +106,15 @@ def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, 
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
-def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
+def wall_pass(x, v, v_wall, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
               slip, body_slip, eos, rho0, c0, gamma, v_visc, irho):
     """Adami et al. (2012) wall state: pressure p (Pa) and density rho of boundary particles from their
     fluid neighbours, including the hydrostatic (g - a_w) term, and the velocity v_visc (m/s) seen by
     the viscous terms (no-slip extrapolation or the wall's own velocity for free slip; ``body_slip`` for
     BODY particles, ``slip`` for the others); also irho = 1/rho
-    of every particle (fluid densities must be up to date)."""
+    of every particle (fluid densities must be up to date). ``v_wall`` is the velocity of the wall's
+    surface at each boundary particle (m/s): the particle's own velocity, except for a wall whose
+    particles stay in place while its surface slides past them (a pedal bed on a fixed lattice)."""
     n = x.shape[0]
     inv_h = 1.0 / h
     g0, g1, g2 = gravity[0], gravity[1], gravity[2]
@@ -155,20 +157,20 @@ def wall_pass(x, v, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim
             rho[i] = rw
             irho[i] = 1.0 / rw
             if _free_slip(kind[i], slip, body_slip):
-                v_visc[i, 0] = v[i, 0]
-                v_visc[i, 1] = v[i, 1]
-                v_visc[i, 2] = v[i, 2]
+                v_visc[i, 0] = v_wall[i, 0]
+                v_visc[i, 1] = v_wall[i, 1]
+                v_visc[i, 2] = v_wall[i, 2]
             else:
-                v_visc[i, 0] = 2.0 * v[i, 0] - sv0 / sw
-                v_visc[i, 1] = 2.0 * v[i, 1] - sv1 / sw
-                v_visc[i, 2] = 2.0 * v[i, 2] - sv2 / sw
+                v_visc[i, 0] = 2.0 * v_wall[i, 0] - sv0 / sw
+                v_visc[i, 1] = 2.0 * v_wall[i, 1] - sv1 / sw
+                v_visc[i, 2] = 2.0 * v_wall[i, 2] - sv2 / sw
         else:
             p[i] = 0.0
             rho[i] = rho0
             irho[i] = 1.0 / rho0
-            v_visc[i, 0] = v[i, 0]
-            v_visc[i, 1] = v[i, 1]
-            v_visc[i, 2] = v[i, 2]
+            v_visc[i, 0] = v_wall[i, 0]
+            v_visc[i, 1] = v_wall[i, 1]
+            v_visc[i, 2] = v_wall[i, 2]
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)

@@ -7,7 +7,10 @@ groups can rely on):
 2. Fluid half kick and drift: v += dt/2 a(t); x += dt v.
 3. ``group.step_hook(t, dt)`` for every driven group that has one (a rigid body integrates its own
    half kick and drift here, using the force it received at t).
-4. ``group.kinematics(t + dt)`` -> (pos, vel, acc) of its particles.
+4. ``group.kinematics(t + dt)`` -> (pos, vel, acc) of its particles, and ``group.surface_velocity(t + dt)``
+   for a group that has one: the velocity of the wall's surface that the viscous wall terms and the wall
+   power use, when it differs from the particles' own (a bed lattice that stays in place while its
+   surface slides; see :class:`fsiwave.motions.PedalBottom`).
 5. Neighbour lists are rebuilt if any particle moved more than half the skin.
 6. Continuity (density update over dt at mid-step separations, EOS), Adami wall extrapolation,
    momentum: a(t + dt); fluid force on MOVING/BODY particles F(t + dt).
@@ -113,7 +116,7 @@ class Solver:
 
     def _alloc(self):
         n = self.n
-        for name in ("x", "v", "a", "acc_w", "v_visc", "force", "x_build"):
+        for name in ("x", "v", "v_wall", "a", "acc_w", "v_visc", "force", "x_build"):
             setattr(self, name, np.zeros((n, 3)))
         self.work = np.zeros((n, 10))
         # scratch of the particle shifting (recomputed every step, so never reordered)
@@ -163,6 +166,7 @@ class Solver:
         prm = self.params
         self.x[:, :dim] = particles.pos
         self.v[:, :dim] = particles.vel
+        self.v_wall[:, :dim] = particles.vel
         self.acc_w[:, :dim] = particles.acc
         self.rho[:] = particles.rho
         self.m[:] = particles.mass
@@ -210,6 +214,8 @@ class Solver:
             self.x[ii, :dim] = pos
             self.v[ii, :dim] = vel
             self.acc_w[ii, :dim] = acc
+            surface = getattr(grp, "surface_velocity", None)
+            self.v_wall[ii, :dim] = vel if surface is None else surface(t)
 
     def _rebuild(self):
         order, bad = self.nbl.sort_keys(self.x)
@@ -217,7 +223,7 @@ class Solver:
             self._fail(f"particle {int(self.pub[bad])} ({self._kind_name(bad)}) left the domain at "
                        f"{self.x[bad, :self.dim].tolist()}")
         if not np.array_equal(order, np.arange(self.n)):
-            for name in ("x", "v", "acc_w", "rho", "irho", "m", "rho_t", "kind", "pub"):
+            for name in ("x", "v", "v_wall", "acc_w", "rho", "irho", "m", "rho_t", "kind", "pub"):
                 arr = getattr(self, name)
                 arr[...] = arr[order]
         self.inv[self.pub] = np.arange(self.n)
@@ -239,7 +245,7 @@ class Solver:
         nb = self.nbl
         per = self.grid.period
         h = prm.smoothing_length
-        eq.wall_pass(self.x, self.v, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
+        eq.wall_pass(self.x, self.v, self.v_wall, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
                      kern, self.dim, self._gravity, slip, body_slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc,
                      self.irho)
         eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
@@ -271,7 +277,7 @@ class Solver:
         total = 0.0
         for idx in self._group_pub:
             ii = self.inv[idx]
-            total -= float(np.sum(self.force[ii] * self.v[ii]))
+            total -= float(np.sum(self.force[ii] * self.v_wall[ii]))
         return total
 
     def _deliver_forces(self, t):
@@ -508,6 +514,7 @@ class Solver:
         self._alloc()
         for name in _STATE_ARRAYS:
             getattr(self, name)[...] = arrays[name]
+        self.v_wall[...] = self.v  # driven groups set theirs again at the next step's kinematics
         self.inv[self.pub] = np.arange(self.n)
         nb = self.nbl
         nb.nb_start[:] = arrays["nb_start"]
