@@ -8,16 +8,21 @@ tank should be flat up to the probe scatter.
 Writes experiments/results/pedal_a_decay.csv and .png.
 """
 
+import sys
+
 import numpy as np
 
 from pedal_common import RESULTS, pyplot, run_case, tank_overrides, write_csv
 
 
-def main():
+def main(h_factor=None):
+    """``h_factor``: smoothing length / dx (None = the library default; else results get the suffix _h<value>)."""
+    name = "pedal_a_decay" + ("" if h_factor is None else f"_h{h_factor:g}")
     overrides = tank_overrides(0.1, 5, n_wavelengths=4)
+    overrides += [] if h_factor is None else [f"sph.h_factor={h_factor!r}"]
     scene, result, wall = run_case(overrides)
     rows = [[float(x), float(a) * 1e3, float(p)] for x, a, p in zip(result.probes_x, result.amplitude, result.phase)]
-    write_csv("pedal_a_decay", ["x_m", "amplitude_mm", "phase_rad"], rows)
+    write_csv(name, ["x_m", "amplitude_mm", "phase_rad"], rows)
     # A linear fit a(x) = a0 (1 + s x) measures any systematic growth or decay along the tank.
     slope, intercept = np.polyfit(result.probes_x, result.amplitude, 1)
     summary = (f"theory {result.theory_amplitude * 1e3:.3f} mm, mean {result.mean_amplitude * 1e3:.3f} mm "
@@ -26,7 +31,7 @@ def main():
                f"{result.particles} particles, {result.steps} steps, wall {wall:.0f} s, "
                f"{result.particle_steps_per_second:.3g} particle-steps/s")
     print(summary)
-    with open(RESULTS / "pedal_a_decay_summary.txt", "w") as f:
+    with open(RESULTS / f"{name}_summary.txt", "w") as f:
         f.write(summary + "\n")
 
     plt = pyplot()
@@ -39,8 +44,8 @@ def main():
     ax.set_title("pedal tank of 4 wavelengths: amplitude along the tank")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(RESULTS / "pedal_a_decay.png", dpi=120)
+    fig.savefig(RESULTS / f"{name}.png", dpi=120)
 
 
 if __name__ == "__main__":
-    main()
+    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else None)

@@ -112,7 +112,7 @@ def main(only=None, h_factors=H_FACTORS, lattice="material"):
             "h_sml = 1.3 dx (default) and 2 dx, "
             f"bed lattice {lattice} (wave.bed_lattice), {PERIODS:g} periods, fit at ω over the last {FIT:g}; error = SPH/theory − 1 (probe mean); "
             "|v| errors = fitted vertical-velocity amplitude at x = 0.5 m against the pedal theory"
-            + ("" if "--no-steep" in sys.argv else "; the last row: 2a/λ = "
+            + ("" if "--no-steep" in sys.argv else f"; the last {len(STEEP_CASES)} rows: 2a/λ = "
                + ", ".join(f"{c[3]:g} ({c[4]:g} periods, fit over the last {c[5]:g})" for c in STEEP_CASES))
             + ".\n\n"
             + markdown(rows))

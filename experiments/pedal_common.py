@@ -51,9 +51,13 @@ def run_case(overrides, callbacks=(), cache=True):
     With ``cache`` a run with the same overrides made by another experiment is reused (and the callbacks'
     records with it, as ``result.records``), so shared cases are computed once.
     """
-    key = hashlib.sha1(repr(list(overrides)).encode()).hexdigest()[:16]
+    config = load_config(overrides=list(overrides))
+    text = repr(list(overrides))
+    if not any(o.startswith("wave.bed_lattice=") for o in overrides) and config.wave.bed_lattice != "material":
+        text += f"|wave.bed_lattice={config.wave.bed_lattice}"  # runs cached before the option were material
+    key = hashlib.sha1(text.encode()).hexdigest()[:16]
     path = CACHE / f"{key}.pkl"
-    scene = build_scene(load_config(overrides=list(overrides)))
+    scene = build_scene(config)
     if cache and path.is_file():
         with open(path, "rb") as f:
             result, wall = pickle.load(f)

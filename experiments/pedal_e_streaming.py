@@ -9,14 +9,18 @@ Writes experiments/results/pedal_e_streaming.csv (block means), pedal_e_streamin
 """
 
 import math
+import sys
 
 import numpy as np
 
 from pedal_common import RESULTS, pyplot, run_case, tank_overrides, write_csv
 
 
-def main():
+def main(h_factor=None):
+    """``h_factor``: smoothing length / dx (None = the library default; else results get the suffix _h<value>)."""
+    name = "pedal_e_streaming" + ("" if h_factor is None else f"_h{h_factor:g}")
     overrides = tank_overrides(0.1, 4, periods=30.0, fit=4.0, extra=["output.profile_x=0.5", "output.profile_points=8"])
+    overrides += [] if h_factor is None else [f"sph.h_factor={h_factor!r}"]
     scene, result, wall = run_case(overrides)
     t, period = result.time, scene.period
     u = result.profile["vel"][:, :, 0]
@@ -27,10 +31,10 @@ def main():
     for start in range(5, 30, 5):
         sel = (t >= start * period) & (t < (start + 5) * period)
         rows.append([start, start + 5] + [float(v) for v in np.nanmean(u[sel], axis=0) / stokes])
-    write_csv("pedal_e_streaming", ["from_period", "to_period"] + [f"u_mean_over_stokes_y{yi:.4f}" for yi in y], rows)
+    write_csv(name, ["from_period", "to_period"] + [f"u_mean_over_stokes_y{yi:.4f}" for yi in y], rows)
     vol = result.diagnostics["volume"]
     level = result.diagnostics["mean_level"]
-    write_csv("pedal_e_streaming_history", ["t_s", "volume_rel_change", "mean_level_mm", "eta_probe0_mm"],
+    write_csv(f"{name}_history", ["t_s", "volume_rel_change", "mean_level_mm", "eta_probe0_mm"],
               [[float(ti), float(vi / vol[0] - 1), float(li * 1e3), float(ei * 1e3)]
                for ti, vi, li, ei in zip(t[::4], vol[::4], level[::4], result.eta[::4, 0])])
     late = t >= 25 * period
@@ -42,7 +46,7 @@ def main():
                f" mm/s; amplitude over the last 4 periods {result.mean_amplitude * 1e3:.3f} mm "
                f"({100 * (result.mean_amplitude / a - 1):+.1f} % vs theory)")
     print(summary)
-    with open(RESULTS / "pedal_e_streaming_summary.txt", "w") as f:
+    with open(RESULTS / f"{name}_summary.txt", "w") as f:
         f.write(summary + "\n")
 
     plt = pyplot()
@@ -61,10 +65,10 @@ def main():
     axes[2].set_xlabel("mean u / (a² ω k)")
     axes[2].set_ylabel("y / h")
     axes[2].legend(fontsize=7)
-    fig.suptitle("pedal tank, h/λ = 0.1, h/dx = 4, 30 periods")
+    fig.suptitle("pedal tank, h/λ = 0.1, h/dx = 4, 30 periods" + ("" if h_factor is None else f", h_sml = {h_factor:g} dx"))
     fig.tight_layout()
-    fig.savefig(RESULTS / "pedal_e_streaming.png", dpi=120)
+    fig.savefig(RESULTS / f"{name}.png", dpi=120)
 
 
 if __name__ == "__main__":
-    main()
+    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else None)

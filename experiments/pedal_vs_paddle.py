@@ -14,12 +14,14 @@ linear prediction (pedal theory η phase; Biésel near field for the paddle, who
 particles, steps, particles × steps, wall time, and the region free of evanescent effects (where the
 near-field series differs from the progressive wave by less than 1 % of its amplitude).
 Prints a Markdown table and saves it to results/pedal_vs_paddle.md (+ .csv).
-Run: python experiments/pedal_vs_paddle.py
+Run: python experiments/pedal_vs_paddle.py [--h-factor 2] (smoothing length / dx for both tanks; default the
+library's 1.3; with another value the results are pedal_vs_paddle_h<value>.md/.csv).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 
@@ -33,7 +35,7 @@ def wrap(phase):
     return (phase + math.pi) % (2 * math.pi) - math.pi
 
 
-def pedal_text():
+def pedal_text(h_factor=1.3):
     return f"""
 [tank]
 kind = "pedal"
@@ -47,6 +49,7 @@ mode = "deep-water"
 ramp_periods = 3.0
 [sph]
 dx = {DX!r}
+h_factor = {h_factor!r}
 threads = 1
 [run]
 periods = 10.0
@@ -56,10 +59,11 @@ fit_periods = 3.0
 """
 
 
-def main():
+def main(h_factor=1.3):
     RESULTS.mkdir(parents=True, exist_ok=True)
+    name = "pedal_vs_paddle" + ("" if h_factor == 1.3 else f"_h{h_factor:g}")
     rows = []
-    scene, result, wall = run_text(pedal_text(), "pedal_vs_paddle_pedal")
+    scene, result, wall = run_text(pedal_text(h_factor), f"{name}_pedal")
     k = 2 * math.pi / WAVELENGTH
     eta = complex(scene.theory.response.eta)
     predicted = np.angle(eta * np.exp(1j * k * result.probes_x))
@@ -75,8 +79,8 @@ def main():
 
     probes = np.concatenate([np.arange(0.05, 1.0, 0.05), np.arange(1.0, 2.2001, 0.1)])
     text = paddle_toml("piston", DEPTH, WAVELENGTH, AMPLITUDE, DX, 3.0, "damping", 0.8, periods=7.0, ramp=1.5,
-                       fit=2.0, probes=probes)
-    scene, result, wall = run_text(text, "pedal_vs_paddle_paddle")
+                       fit=2.0, probes=probes, h_factor=h_factor)
+    scene, result, wall = run_text(text, f"{name}_paddle")
     x = result.probes_x
     design = scene.theory
     near = design.near_field(x)
@@ -97,9 +101,9 @@ def main():
                      simulated_periods=7.0, evanescent_free=f"x > {x_free:.3f} m ({x_free / DEPTH:.2f} h)",
                      tank_length=3.0, period=scene.period))
     print(rows[-1], flush=True)
-    write_rows(RESULTS / "pedal_vs_paddle.csv", rows)
+    write_rows(RESULTS / f"{name}.csv", rows)
     table = [f"Same target wave: λ = {WAVELENGTH} m, a = {AMPLITUDE} m, h = {DEPTH} m (kh = {2 * math.pi * DEPTH:.3f}), "
-             f"dx = {DX} m, α = 0.01, one thread.", "",
+             f"dx = {DX} m, h_sml = {h_factor:g} dx, α = 0.01, one thread.", "",
              "| | pedal | paddle (piston) |", "|---|---|---|"]
     fields = [("amplitude error vs target at the test section (%)", "amplitude_error_pct", "{:+.1f}"),
               ("amplitude error vs the method's linear theory (%)", "theory_error_pct", "{:+.1f}"),
@@ -114,8 +118,8 @@ def main():
         table.append(f"| {label} | " + " | ".join(fmt.format(r[key]) for r in rows) + " |")
     text = "\n".join(table) + "\n"
     print(text)
-    (RESULTS / "pedal_vs_paddle.md").write_text(text)
+    (RESULTS / f"{name}.md").write_text(text)
 
 
 if __name__ == "__main__":
-    main()
+    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else 1.3)
