@@ -258,3 +258,22 @@ def test_narrow_relaxation_zone_is_warned_about():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert not warn_if_narrow_zone(4.8, 1.65, 1.2)
+
+
+def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
+    """With its relaxation zone a pedal point's tank holds at least RELAXED_MIN_WAVELENGTHS wavelengths, so
+    the zone (tank less hull and one wavelength) is at least a wavelength wide; without the zone the tank
+    is the fewest whole wavelengths reaching tank.length."""
+    from fsiwave.commands.rao import RELAXED_MIN_WAVELENGTHS, point_config
+    from fsiwave.scenes.config import load_config
+    from fsiwave.sweep import SweepPoint
+
+    base = load_config(text=REDUCED)
+    point = SweepPoint("pedal", 0, wavelength=1.8)
+    bare, _ = point_config(base, point)
+    relaxed, fig = point_config(base, point, RELAXED_MIN_WAVELENGTHS)
+    assert bare.tank.length == pytest.approx(1.8)
+    assert relaxed.tank.length == pytest.approx(3 * 1.8)
+    assert fig["wavelength"] == pytest.approx(1.8) and fig["body_x"] == pytest.approx(0.5 * 3 * 1.8)
+    long_tank, _ = point_config(base.with_values({"tank.length": 9.0}), point, RELAXED_MIN_WAVELENGTHS)
+    assert long_tank.tank.length == pytest.approx(5 * 1.8)  # tank.length still sets the minimum above that

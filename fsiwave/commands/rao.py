@@ -42,10 +42,15 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["add_arguments", "run", "run_rao_point", "analyse_point", "point_config", "reference_points",
-           "write_outputs", "RELAXATION_RATE"]
+           "write_outputs", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
 
 RELAXATION_RATE = 3.0
 """Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
+RELAXED_MIN_WAVELENGTHS = 3
+"""Fewest wavelengths of a pedal RAO tank with a relaxation zone: the zone, the tank less the hull and one
+wavelength around it, is then at least a wavelength wide for hulls up to λ long. Measured on the 0.3 m box
+(docs/rao.md): a zone of 0.75 λ returns enough of the scattered wave to put the heave exciting force
+18 % low, one of 1.8–2.75 λ gets it within 5 %."""
 G = 9.81
 
 
@@ -68,10 +73,11 @@ def add_arguments(parser):
 
 # ------------------------------------------------------------------------------------------- one point
 
-def point_config(base, point):
+def point_config(base, point, min_wavelengths: int = 1):
     """The tank config of one sweep ``point`` built on ``base`` (a validated Config with a body) and a
     dict of its figures: omega (rad/s), k (rad/m), wavelength (m), body_x (m), window (t_start, t_end) s,
-    probes (x of the incident probe and of the separation probes, m). Raises ConfigError naming a key."""
+    probes (x of the incident probe and of the separation probes, m). A pedal tank holds the fewest whole
+    wavelengths reaching ``tank.length``, and at least ``min_wavelengths``. Raises ConfigError naming a key."""
     from fsiwave.scenes.config import ConfigError
     from fsiwave.theory import dispersion_k, group_speed
 
@@ -79,7 +85,7 @@ def point_config(base, point):
     dx, h = sph.dx, tank.depth
     if point.method == "pedal":
         lam0 = point.wavelength if point.wavelength is not None else G * point.period ** 2 / (2 * math.pi)
-        m = max(1, math.ceil(tank.length / lam0 - 1e-9))
+        m = max(1, min_wavelengths, math.ceil(tank.length / lam0 - 1e-9))
         n_cells = max(4 * m, round(m * lam0 / dx))
         length = n_cells * dx
         lam = length / m
@@ -148,7 +154,7 @@ def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> 
         return False
     warnings.warn(f"tank.length: the pedal tank of {length:.4g} m leaves a relaxation zone {2 * half_width:.3g} m "
                   f"wide, under one wavelength ({wavelength:.3g} m): part of the body's scattered wave comes back; "
-                  "a tank of at least three wavelengths plus the hull is advised", stacklevel=3)
+                  "the hull is long for this wavelength: a longer tank.length is advised", stacklevel=3)
     return True
 
 
@@ -170,7 +176,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     from fsiwave.theory import dispersion_k
 
     base = load_config(text=config_text, overrides=overrides)
-    config, fig = point_config(base, point)
+    config, fig = point_config(base, point, RELAXED_MIN_WAVELENGTHS if relaxation else 1)
     omega, k, x_b = fig["omega"], fig["k"], fig["body_x"]
     h, length = config.tank.depth, config.tank.length
     t0, t1 = fig["window"]
@@ -374,9 +380,10 @@ def run(args) -> int:
     if workers < 1:
         raise ValueError(f"--workers: must be >= 1, got {workers}")
     # Check every point's scene before spending time on any run.
+    min_wavelengths = 1 if args.no_relaxation else RELAXED_MIN_WAVELENGTHS
     for p in points:
-        point_config(base, p)
-    inputs = body_reference_inputs(build_scene(point_config(base, points[0])[0]))
+        point_config(base, p, min_wavelengths)
+    inputs = body_reference_inputs(build_scene(point_config(base, points[0], min_wavelengths)[0]))
     # The reference is solved with G at x = 0 (phases refer to the body centre wherever it floats).
     shift = np.array([float(inputs["cog"][0]), 0.0])
     inputs["cog"], inputs["polygon"] = inputs["cog"] - shift, inputs["polygon"] - shift
