@@ -245,9 +245,9 @@ class Solver:
         nb = self.nbl
         per = self.grid.period
         h = prm.smoothing_length
-        eq.wall_pass(self.x, self.v, self.v_wall, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list, per, h,
-                     kern, self.dim, self._gravity, slip, body_slip, eos, prm.rho0, prm.c0, prm.gamma, self.v_visc,
-                     self.irho)
+        eq.wall_pass(self.x, self.v, self.v_wall, self.rho, self.p, self.kind, self.acc_w, nb.nb_start, nb.nb_list,
+                     per, h, kern, self.dim, self._gravity, slip, body_slip, eos, prm.rho0, prm.c0, prm.gamma,
+                     self.v_visc, self.irho)
         eq.momentum_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start, nb.nb_list, per,
                          h, kern, self.dim, self._gravity, prm.alpha, prm.nu, prm.c0, slip, body_slip, self.a,
                          self.work, self._gscale)
