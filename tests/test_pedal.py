@@ -158,6 +158,30 @@ def test_reduced_pedal_tank_matches_linear_theory():
     assert np.all(np.isfinite(result.eta))
 
 
+@pytest.mark.parametrize("lattice, tolerance", [("fixed", 0.04), ("material", None)])
+def test_deep_water_design_matches_theory_on_the_fixed_bed_lattice(lattice, tolerance):
+    """The paper's deep-water design at ω̄ = 1 in a shallow tank (h/λ = 0.05, 4 particles over the depth,
+    h_sml = 2 dx, steady start, 6 periods). The forced response there multiplies a free-wave frequency error
+    by 0.9, and this scheme's free wave is 2.3 % fast at 5 particles over the depth (docs/tank.md), so about
+    +2 % is the expected error and 4 % the tolerance; measured +1.8 %, probe spread 1.2 %. On the material
+    lattice the stretching of the bed's particle spacing acts through the continuity equation over a whole
+    kernel support and the same tank is +10.3 % (checked here to stay above the tolerance)."""
+    from fsiwave.simulation import Simulation
+
+    config = load_config(overrides=[
+        "tank.depth=0.05", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005", "sph.dx=0.0125",
+        "sph.h_factor=2.0", "wave.start=steady", "run.periods=6", "output.fit_periods=4",
+        "output.probes_x=[0.125, 0.375, 0.625, 0.875]", f"wave.bed_lattice={lattice}", "sph.threads=1"])
+    result = Simulation(build_scene(config), write=False, progress=False).run()
+    error = result.mean_amplitude / result.theory_amplitude - 1
+    if tolerance is None:
+        assert error > 0.04, error
+    else:
+        assert abs(error) < tolerance, error
+        assert result.probe_spread < 0.03
+        assert np.all(result.diagnostics["leaked"] == 0)
+
+
 def test_periodic_width_below_three_neighbour_cells_is_a_config_error():
     from fsiwave.errors import ConfigError
 
