@@ -10,13 +10,13 @@ damping zone over the last 0.6 λ of a 2.6 λ fluid, probes every 0.05 λ in the
 * kh = 0.7: λ = 2.15 m, H = 48 mm (H/λ = 0.022, 26 %), dx = 9.6 mm (H/dx = 5 only: H/dx = 10 would need
   58 000 particles and 63 000 steps, about 75 min per run on one core).
 * ``1.5-gentle``, ``3-gentle``: the kh = 1.51 and 3.0 tanks with half the wave height (H/dx = 5), to
-  separate the steepness from the resolution.
+  separate the steepness from the resolution; ``1.5-gentle-fine``: that kh = 1.51 wave at H/dx = 10.
 
 The artificial viscosity α (``--alpha``, default the library's 0.01) sets the loss along the tank: its
 ν = α h c₀/8 damps a free wave by about 2νk²/c_g per metre (2.8 % per wavelength at kh = 1.5, 5 % at kh = 3
 for α = 0.01), which is what the SPH wave loses.
 Writes results/paddle_acceptance.csv (one row per paddle, kh and α) and the run files.
-Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3|1.5-gentle|3-gentle]`` (both paddles and all
+Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3|1.5-gentle|3-gentle|1.5-gentle-fine]`` (both paddles and all
 kh by default, in turn; several processes can split the list); ``... table`` prints the CSV as Markdown.
 """
 
@@ -35,7 +35,9 @@ DEPTH, H_FACTOR, PERIODS = 0.24, 2.0, 6.0
 # kh -> (wavelength m, wave height H m, spacings over the depth)
 CASES = {"0.7": (2 * math.pi * DEPTH / 0.7, 0.048, 25), "1.5": (1.0, 0.075, 32), "3": (2 * math.pi * DEPTH / 3.0, 0.036, 67),
          # the same resolutions with waves half as steep (H/dx = 5): how much of the deficit is the steepness
-         "1.5-gentle": (1.0, 0.0375, 32), "3-gentle": (2 * math.pi * DEPTH / 3.0, 0.018, 67)}
+         "1.5-gentle": (1.0, 0.0375, 32), "3-gentle": (2 * math.pi * DEPTH / 3.0, 0.018, 67),
+         # and the gentler kh = 1.51 wave at ten particles per wave height
+         "1.5-gentle-fine": (1.0, 0.0375, 64)}
 FIELDS = ["paddle", "kh", "alpha", "wavelength", "wave_height", "dx", "wave_height_over_dx", "stroke", "biesel_amplitude",
           "mean_1_2_over_biesel", "min_1_2_over_biesel", "max_1_2_over_biesel", "extrapolated_x0_over_biesel",
           "decay_per_wavelength", "particles", "steps", "wall_seconds"]
