@@ -12,14 +12,14 @@ import sys
 
 import numpy as np
 
+from body_tank import float_option
 from pedal_common import RESULTS, pyplot, run_case, tank_overrides, write_csv
 
 
-def main(h_factor=None):
-    """``h_factor``: smoothing length / dx (None = the library default; else results get the suffix _h<value>)."""
-    name = "pedal_a_decay" + ("" if h_factor is None else f"_h{h_factor:g}")
-    overrides = tank_overrides(0.1, 5, n_wavelengths=4)
-    overrides += [] if h_factor is None else [f"sph.h_factor={h_factor!r}"]
+def main(h_factor=None, suffix=""):
+    """``h_factor``: smoothing length / dx (None = the library default); ``suffix`` ends the result names."""
+    name = "pedal_a_decay" + suffix
+    overrides = tank_overrides(0.1, 5, n_wavelengths=4, h_factor=h_factor)
     scene, result, wall = run_case(overrides)
     rows = [[float(x), float(a) * 1e3, float(p)] for x, a, p in zip(result.probes_x, result.amplitude, result.phase)]
     write_csv(name, ["x_m", "amplitude_mm", "phase_rad"], rows)
@@ -48,4 +48,5 @@ def main(h_factor=None):
 
 
 if __name__ == "__main__":
-    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else None)
+    h_factor, suffix, _ = float_option(sys.argv[1:], "--h-factor", "h", None)
+    main(h_factor, suffix)

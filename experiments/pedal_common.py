@@ -29,8 +29,9 @@ PROFILE = ("output.profile_x=0.5", "output.profile_points=16")
 
 
 def tank_overrides(depth_over_wavelength, h_over_dx, wavelength=1.0, n_wavelengths=1, periods=8.0, ramp=3.0,
-                   fit=4.0, amplitude_steepness=0.01, extra=PROFILE):
-    """--set overrides of a 2D pedal tank of h/λ, h/dx, λ (m), with probes every λ/4 (steepness 2a/λ)."""
+                   fit=4.0, amplitude_steepness=0.01, extra=PROFILE, h_factor=None):
+    """--set overrides of a 2D pedal tank of h/λ, h/dx, λ (m), with probes every λ/4 (steepness 2a/λ);
+    ``h_factor`` (smoothing length / dx) None keeps the library's."""
     h = depth_over_wavelength * wavelength
     dx = h / h_over_dx
     length = n_wavelengths * wavelength
@@ -38,7 +39,7 @@ def tank_overrides(depth_over_wavelength, h_over_dx, wavelength=1.0, n_wavelengt
     return [f"tank.depth={h!r}", f"tank.length={length!r}", f"wave.wavelength={wavelength!r}",
             f"wave.amplitude={0.5 * amplitude_steepness * wavelength!r}", f"sph.dx={dx!r}",
             f"run.periods={periods!r}", f"wave.ramp_periods={ramp!r}", f"output.fit_periods={fit!r}",
-            f"output.probes_x={probes!r}", *extra]
+            f"output.probes_x={probes!r}", *extra] + ([] if h_factor is None else [f"sph.h_factor={h_factor!r}"])
 
 
 CACHE = Path(os.environ.get("FSIWAVE_PEDAL_CACHE", "/tmp/fsiwave_pedal_cache"))

@@ -13,14 +13,14 @@ import sys
 
 import numpy as np
 
+from body_tank import float_option
 from pedal_common import RESULTS, pyplot, run_case, tank_overrides, write_csv
 
 
-def main(h_factor=None):
-    """``h_factor``: smoothing length / dx (None = the library default; else results get the suffix _h<value>)."""
-    name = "pedal_e_streaming" + ("" if h_factor is None else f"_h{h_factor:g}")
-    overrides = tank_overrides(0.1, 4, periods=30.0, fit=4.0, extra=["output.profile_x=0.5", "output.profile_points=8"])
-    overrides += [] if h_factor is None else [f"sph.h_factor={h_factor!r}"]
+def main(h_factor=None, suffix=""):
+    """``h_factor``: smoothing length / dx (None = the library default); ``suffix`` ends the result names."""
+    name = "pedal_e_streaming" + suffix
+    overrides = tank_overrides(0.1, 4, periods=30.0, fit=4.0, extra=["output.profile_x=0.5", "output.profile_points=8"], h_factor=h_factor)
     scene, result, wall = run_case(overrides)
     t, period = result.time, scene.period
     u = result.profile["vel"][:, :, 0]
@@ -71,4 +71,5 @@ def main(h_factor=None):
 
 
 if __name__ == "__main__":
-    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else None)
+    h_factor, suffix, _ = float_option(sys.argv[1:], "--h-factor", "h", None)
+    main(h_factor, suffix)

@@ -15,7 +15,7 @@ particles, steps, particles × steps, wall time, and the region free of evanesce
 near-field series differs from the progressive wave by less than 1 % of its amplitude).
 Prints a Markdown table and saves it to results/pedal_vs_paddle.md (+ .csv).
 Run: python experiments/pedal_vs_paddle.py [--h-factor 2] (smoothing length / dx for both tanks; default the
-library's 1.3; with another value the results are pedal_vs_paddle_h<value>.md/.csv).
+library's 1.3; with the option the results are pedal_vs_paddle_h<value>.md/.csv).
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ import sys
 
 import numpy as np
 
+from body_tank import float_option
 from fsiwave.theory import dispersion_k
 from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
@@ -59,9 +60,9 @@ fit_periods = 3.0
 """
 
 
-def main(h_factor=1.3):
+def main(h_factor=1.3, suffix=""):
     RESULTS.mkdir(parents=True, exist_ok=True)
-    name = "pedal_vs_paddle" + ("" if h_factor == 1.3 else f"_h{h_factor:g}")
+    name = "pedal_vs_paddle" + suffix
     rows = []
     scene, result, wall = run_text(pedal_text(h_factor), f"{name}_pedal")
     k = 2 * math.pi / WAVELENGTH
@@ -122,4 +123,5 @@ def main(h_factor=1.3):
 
 
 if __name__ == "__main__":
-    main(float(sys.argv[sys.argv.index("--h-factor") + 1]) if "--h-factor" in sys.argv else 1.3)
+    h_factor, suffix, _ = float_option(sys.argv[1:], "--h-factor", "h", 1.3)
+    main(h_factor, suffix)

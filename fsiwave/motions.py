@@ -133,12 +133,16 @@ class PedalBottom(DrivenGroup):
             self.phase_x = (segment_index(x, self.plate_length) + 0.5) * self.plate_length
         else:
             self.phase_x = x.copy()
+        self._last = (None, None)
 
     def _ramped(self, t: float):
-        """Ramped orbit displacement, velocity, acceleration (n, 2) at time ``t`` (s)."""
-        r, dr, ddr = self.ramp.factor(t)
-        disp, vel, acc = pedal_displacement(self.phase_x, t, self.x_b, self.y_b, self.k, self.omega)
-        return r * disp, r * vel + dr * disp, r * acc + 2 * dr * vel + ddr * disp
+        """Ramped orbit displacement, velocity, acceleration (n, 2) at time ``t`` (s); the solver asks for
+        the kinematics and the surface velocity at the same t, so the last result is kept."""
+        if self._last[0] != t:
+            r, dr, ddr = self.ramp.factor(t)
+            disp, vel, acc = pedal_displacement(self.phase_x, t, self.x_b, self.y_b, self.k, self.omega)
+            self._last = (t, (r * disp, r * vel + dr * disp, r * acc + 2 * dr * vel + ddr * disp))
+        return self._last[1]
 
     def kinematics(self, t: float):
         """Positions, velocities, accelerations (n, dim) of the bottom particles at time ``t`` (s)."""
