@@ -9,7 +9,10 @@ box is held for that long while the fluid settles around it (``body.release``) a
 after the release. Writes results/body_equilibrium_3d.json (``_dx<DX>`` for another spacing,
 ``_release<T>`` with a release time) and the run file.
 ``shifting`` sets ``sph.shifting`` (``_shift<A>`` in the names).
-Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]]``.
+``--sampling surface`` uses the dart-thrown surface sampling of the hull (``body.sampling``) in the old
+1.0 x 0.5 m tank; the default lattice sampling (names ending ``_lattice``) sizes the tank so that the box's
+faces lie halfway between fluid nodes (1.0 x 0.52 m at dx = 20 mm).
+Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]``.
 """
 
 from __future__ import annotations
@@ -36,11 +39,11 @@ SCENE = """
 kind = "pedal"
 dim = 3
 depth = 0.3
-length = 1.0
-width = 0.5
+length = {length}
+width = {width}
 sides = "periodic"
 [wave]
-wavelength = 1.0
+wavelength = {length}
 amplitude = 0.0
 ramp_periods = 0.0
 [sph]
@@ -53,24 +56,39 @@ periods = {periods}
 [body]
 mesh = "{mesh}"
 draft = 0.1
-x = 0.5
+x = {x}
 cog = [0.0, 0.05, 0.0]
 dofs = ["heave", "roll", "pitch"]
 release = {release}
+sampling = "{sampling}"
 [output]
 probes_x = [0.25, 0.75]
 fit_periods = 1.0
 """
 
 
-def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0):
+def tank_size(dx: float, sampling: str) -> tuple:
+    """(length, width) m of the tank: with the lattice sampling, about 1.0 x 0.5 m with the box's faces
+    halfway between fluid lattice nodes (a whole number of spacings from the tank's edges), as in 2D; the
+    surface-sampled runs kept the 1.0 x 0.5 m tank."""
+    if sampling == "surface":
+        return 1.0, 0.5
+    return 0.32 + 2 * dx * round(0.34 / dx), 0.2 + 2 * dx * round(0.15 / dx)
+
+
+def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
+         sampling: str = "lattice"):
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
+    length, width = tank_size(dx, sampling)
     scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads,
-                                                      release=release, shifting=shifting)))
+                                                      release=release, shifting=shifting, sampling=sampling,
+                                                      length=round(length, 9), width=round(width, 9),
+                                                      x=round(length / 2, 9))))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
+    name += "_lattice" if sampling == "lattice" else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -86,18 +104,31 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     t, motion = data["time"], data["motion"]
     heave = motion[:, 1] - y0
     free = t >= release
-    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "shifting": shifting, "t_end": float(t[-1]), "particles": result.particles, "steps": result.steps,
-               "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / DRAFT),
-               "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3])))),
-               "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4])))),
-               "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / (body.mass * 9.81)),
-               "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]}
+    weight = body.mass * 9.81
+    held_force = {f"{lo:g}-{hi:g} s": float(np.mean(data["fluid_force"][(t > lo) & (t < hi) & ~free, 1]) / weight)
+                  for lo, hi in ((0.1, 0.2), (0.2, 0.4), (0.4, 0.8)) if np.any((t > lo) & (t < hi) & ~free)}
+    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "shifting": shifting,
+               "sampling": sampling, "length": length, "width": width, "t_end": float(t[-1]),
+               "particles": result.particles, "steps": result.steps, "wall_seconds": wall,
+               "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / weight),
+               "held_Fy_over_weight": held_force}
+    if np.any(free):
+        summary.update({"max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / DRAFT),
+                        "mean_heave_over_draft_free": float(np.mean(heave[free]) / DRAFT),
+                        "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3])))),
+                        "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4])))),
+                        "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]})
     (RESULTS / f"{name}.json").write_text(json.dumps(summary, indent=1))
     print({k: v for k, v in summary.items() if k != "heave_series"})
 
 
 if __name__ == "__main__":
     args = sys.argv[1:]
+    sampling = "lattice"
+    if "--sampling" in args:
+        k = args.index("--sampling")
+        sampling = args[k + 1]
+        del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0)
+         float(args[4]) if len(args) > 4 else 0.0, sampling)

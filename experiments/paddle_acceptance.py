@@ -11,12 +11,14 @@ damping zone over the last 0.6 λ of a 2.6 λ fluid, probes every 0.05 λ in the
   58 000 particles and 63 000 steps, about 75 min per run on one core).
 * ``1.5-gentle``, ``3-gentle``: the kh = 1.51 and 3.0 tanks with half the wave height (H/dx = 5), to
   separate the steepness from the resolution; ``1.5-gentle-fine``: that kh = 1.51 wave at H/dx = 10.
+* ``0.7-fine``: the kh = 0.7 wave at H/dx = 10 (dx 4.8 mm); ``3-mid-fine``: kh = 3.0 with H = 25 mm
+  (H/λ = 0.050, 35 % of the breaking limit) at H/dx = 10 (dx 2.5 mm, 96 spacings over the depth).
 
 The artificial viscosity α (``--alpha``, default the library's 0.01) sets the loss along the tank: its
 ν = α h c₀/8 damps a free wave by about 2νk²/c_g per metre (2.8 % per wavelength at kh = 1.5, 5 % at kh = 3
 for α = 0.01), which is what the SPH wave loses.
 Writes results/paddle_acceptance.csv (one row per paddle, kh and α) and the run files.
-Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3|1.5-gentle|3-gentle|1.5-gentle-fine]`` (both paddles and all
+Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3|1.5-gentle|3-gentle|1.5-gentle-fine|0.7-fine|3-mid-fine]`` (both paddles and all
 kh by default, in turn; several processes can split the list); ``... table`` prints the CSV as Markdown.
 """
 
@@ -37,7 +39,9 @@ CASES = {"0.7": (2 * math.pi * DEPTH / 0.7, 0.048, 25), "1.5": (1.0, 0.075, 32),
          # the same resolutions with waves half as steep (H/dx = 5): how much of the deficit is the steepness
          "1.5-gentle": (1.0, 0.0375, 32), "3-gentle": (2 * math.pi * DEPTH / 3.0, 0.018, 67),
          # and the gentler kh = 1.51 wave at ten particles per wave height
-         "1.5-gentle-fine": (1.0, 0.0375, 64)}
+         "1.5-gentle-fine": (1.0, 0.0375, 64),
+         # kh = 0.7 and 3.0 at ten particles per wave height (kh = 3 at H/λ = 0.05, between the two above)
+         "0.7-fine": (2 * math.pi * DEPTH / 0.7, 0.048, 50), "3-mid-fine": (2 * math.pi * DEPTH / 3.0, 0.025, 96)}
 FIELDS = ["paddle", "kh", "alpha", "wavelength", "wave_height", "dx", "wave_height_over_dx", "stroke", "biesel_amplitude",
           "mean_1_2_over_biesel", "min_1_2_over_biesel", "max_1_2_over_biesel", "extrapolated_x0_over_biesel",
           "decay_per_wavelength", "particles", "steps", "wall_seconds"]
@@ -65,7 +69,7 @@ def run_case(paddle: str, key: str, alpha: float = 0.01) -> dict:
 
 
 def record(row: dict):
-    """Add (or replace) the row of one paddle and kh in results/paddle_acceptance.csv."""
+    """Add (or replace) the row of one paddle, kh, α, wave height and dx in results/paddle_acceptance.csv."""
     path = RESULTS / "paddle_acceptance.csv"
     with open(RESULTS / ".paddle_acceptance.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)  # processes running other cases share the file
@@ -76,9 +80,10 @@ def _merge(path, row):
     rows = list(csv.DictReader(open(path))) if path.exists() else []
     rows = [r for r in rows if not (r["paddle"] == row["paddle"] and abs(float(r["kh"]) - row["kh"]) < 1e-6
                                     and float(r["alpha"]) == row["alpha"]
-                                    and abs(float(r["wave_height"]) - row["wave_height"]) < 1e-9)]
+                                    and abs(float(r["wave_height"]) - row["wave_height"]) < 1e-9
+                                    and abs(float(r["dx"]) - row["dx"]) < 1e-9)]
     rows.append({k: row[k] for k in FIELDS})
-    rows.sort(key=lambda r: (r["paddle"], float(r["kh"]), float(r["alpha"]), float(r["wave_height"])))
+    rows.sort(key=lambda r: (r["paddle"], float(r["kh"]), float(r["alpha"]), float(r["wave_height"]), -float(r["dx"])))
     with open(path, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=FIELDS)
         w.writeheader()

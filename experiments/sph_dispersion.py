@@ -10,7 +10,7 @@ probes. ω is compared with the inviscid ``dispersion_omega`` and with Re ω of 
 Lamb's deep-water 2νk²; γ_SPH/γ_theory ≈ 1 means α h c₀/8 is the viscosity this solver really has for
 waves. c₀ = 10 √(g (h + 2a + dx)), the column the start holds.
 
-Usage: ``python sph_dispersion.py 0.1:5,10 0.05:5``; writes experiments/results/sph_dispersion_<h/λ>_<n>.csv
+Usage: ``python sph_dispersion.py 0.1:5,10 0.05:5 [--h-factor 2] [--free-slip]``; writes experiments/results/sph_dispersion_<h/λ>_<n>.csv
 rows (one per case; variants with other scheme parameters, run through ``case(..., extra=..., tag=...)``, add a
 suffix) which ``--table`` collects into experiments/results/sph_dispersion.{csv,md}.
 """
@@ -123,7 +123,17 @@ if __name__ == "__main__":
         write_csv("sph_dispersion", ["variant"] + HEADER, [[v] + r for v, r in rows_with_variants()])
         (RESULTS / "sph_dispersion.md").write_text(markdown_table())
         sys.exit(0)
-    for spec in sys.argv[1:]:
+    args = sys.argv[1:]
+    extra, params, tag = [], {}, ""
+    if "--h-factor" in args:  # e.g. --h-factor 2 -> variant "hf2.0"
+        k = args.index("--h-factor")
+        extra.append(f"sph.h_factor={float(args[k + 1])!r}")
+        tag = f"_hf{float(args[k + 1])!r}"
+        del args[k:k + 2]
+    if "--free-slip" in args:  # free-slip bed, against the inviscid root (variant suffix "fs")
+        args.remove("--free-slip")
+        params, tag = {"slip": "free-slip"}, (tag or "_") + "fs"
+    for spec in args:
         ratio, ns = spec.split(":")
         for n in ns.split(","):
-            print(case(float(ratio), int(n)), flush=True)
+            print(case(float(ratio), int(n), extra=extra, params=params, tag=tag), flush=True)

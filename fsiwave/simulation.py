@@ -200,7 +200,7 @@ class Simulation:
         self._eta.append(self._elevation(self.scene.probes_x))
         diag = {
             "volume": float(np.sum(p.mass[fluid] / p.rho[fluid])),
-            "mean_level": float(np.mean(self._elevation(self.scene.level_x))),
+            "mean_level": float(np.mean(self._elevation(self.scene.level_x))) if len(self.scene.level_x) else math.nan,
             "max_speed": float(np.sqrt(np.max(np.sum(p.vel[fluid] ** 2, axis=1)))),
             "leaked": float(np.count_nonzero(p.pos[fluid, 1] < self.scene.bottom_y)),
         }

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from fsiwave.bodies import (body_from_config, box_mesh, count_self_intersections, load_mesh, sample_mesh,
+from fsiwave.bodies import (body_from_config, box_mesh, count_self_intersections, lattice_mesh, load_mesh, sample_mesh,
                             sample_polygon, ship_mesh, validate_polygon, wigley_mesh)
 from fsiwave.bodies.particles import winding_number
 from fsiwave.sph.state import BODY
@@ -165,6 +165,50 @@ def test_mesh_particles_3d_cover_the_surface_and_stay_inside():
     particles = bp.to_particles(rho0=1000.0, group=2)
     assert np.all(particles.kind == BODY) and np.all(particles.group == 2)
     assert particles.mass[0] == pytest.approx(1000.0 * dx ** 3)
+
+
+def test_lattice_particles_fill_a_box_like_the_fluid_lattice():
+    # sides multiples of dx: the nodes are the fluid lattice's, (i + 1/2) dx from the faces, volume dx^3 each
+    dx, n_layers = 0.02, 3
+    mesh = box_mesh(0.32, 0.2, 0.14)
+    bp = lattice_mesh(mesh, dx, n_layers=n_layers)
+    lo = np.asarray(mesh.bounds[0])
+    cells = (bp.positions - lo) / dx - 0.5
+    np.testing.assert_allclose(cells, np.round(cells), atol=1e-9)
+    shell = 16 * 10 * 7 - (16 - 2 * n_layers) * (10 - 2 * n_layers) * (7 - 2 * n_layers)
+    assert bp.n == shell
+    # the layer index is the lattice distance to the nearest face
+    last = np.round(mesh.extents / dx).astype(int) - 1
+    to_face = np.min(np.column_stack([cells, last - cells]), axis=1)
+    np.testing.assert_array_equal(bp.layer, np.round(to_face).astype(int))
+    s = bp.surface_vector
+    ex = mesh.extents
+    for axis, area in ((0, ex[1] * ex[2]), (1, ex[0] * ex[2]), (2, ex[0] * ex[1])):
+        assert s[s[:, axis] > 0, axis].sum() == pytest.approx(area, rel=1e-12)
+    assert np.all(s[bp.layer > 0] == 0)
+    # Archimedes from the surface pressure integral of a hydrostatic field at the represented points: exact on
+    # the faces, first-order in dx where an edge particle's area (and mean offset) spans two faces
+    errors = []
+    for spacing in (dx, dx / 2):
+        lay = lattice_mesh(mesh, spacing, n_layers=n_layers)
+        p = -1000.0 * 9.81 * (lay.positions + lay.surface_offset)[:, 1]
+        errors.append(abs(-(p[:, None] * lay.surface_vector).sum(axis=0)[1] / (1000.0 * 9.81 * mesh.volume) - 1))
+    assert errors[0] < 0.03 and errors[1] < 0.6 * errors[0]
+
+
+@pytest.mark.parametrize("radius,n_layers", [(0.15, 2), (0.15, 3), (0.2, 2), (0.2, 3)])
+def test_lattice_particles_of_a_sphere_hold_its_shell_volume(radius, n_layers):
+    # the particles' volume n dx^3 is the exact volume of the shell n_layers dx thick under the surface, to the
+    # lattice's quantisation (measured within 3.6 %; the surface sampling is 1-17 % over on these spheres)
+    dx = 0.02
+    mesh = trimesh.creation.icosphere(subdivisions=4, radius=radius)
+    bp = lattice_mesh(mesh, dx, n_layers=n_layers)
+    assert np.all(winding_number(bp.positions, mesh.triangles) > 0.5)
+    np.testing.assert_allclose(bp.surface_vector.sum(axis=0), 0.0, atol=1e-12)
+    r = (3 * mesh.volume / (4 * np.pi)) ** (1 / 3)
+    shell = 4 / 3 * np.pi * (r ** 3 - (r - n_layers * dx) ** 3)
+    assert bp.n * dx ** 3 == pytest.approx(shell, rel=0.04)
+    assert np.all(bp.layer[np.linalg.norm(bp.positions, axis=1) < r - dx - 0.2 * dx] > 0)
 
 
 @pytest.mark.parametrize("hull", ["box", "wigley", "ship"])

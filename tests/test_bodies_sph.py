@@ -99,3 +99,29 @@ def test_free_slip_hull_radiates_like_linear_theory(tmp_path):
     result = forced_heave(6.7, 0.002, dx=DX, h_factor=2.0, slip="free-slip", out=tmp_path / "radiation.json")
     assert abs(result["sph_A33"] / result["bem_A33"] - 1) < 0.06, result
     assert abs(result["sph_B33"] / result["bem_B33"] - 1) < 0.06, result
+
+
+def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
+    """3D box 0.32 x 0.2 x 0.2 m at its 0.1 m draft, held, dx = 0.02 m, h = 2 dx: over the first steps the
+    pairwise fluid force is the weight. The lattice hull particles have the volume dx^3 their mass assumes
+    (a dart-thrown surface sampling carries 0.956 of the weight here, 0.93 after settling in
+    experiments/body_equilibrium_3d.py; docs/bodies.md)."""
+    from fsiwave.bodies.hullforms import box_mesh
+    from fsiwave.scenes import build_scene, load_config
+    from fsiwave.sph import Solver
+
+    mesh = tmp_path / "box.stl"
+    box_mesh(0.32, 0.2, 0.2).export(mesh)
+    # the box's faces halfway between fluid lattice nodes (a whole number of spacings from the tank's edges)
+    scene = build_scene(load_config(overrides=[
+        "tank.dim=3", "tank.width=0.36", 'tank.sides="periodic"', "tank.depth=0.3", "tank.length=0.64",
+        "wave.wavelength=0.64", "wave.amplitude=0", "output.probes_x=[0.1]", f"sph.dx={DX}", "sph.h_factor=2.0",
+        f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.32", "body.cog=[0.0, 0.05, 0.0]",
+        'body.dofs=["heave"]', "body.release=1.0"]))
+    body = scene.driven[-1]
+    solver = Solver(scene.particles, scene.params, driven=list(scene.driven))
+    solver.advance(0.005)
+    # the first record, the force of the unsettled initial state (0.79 of the weight here), is left out
+    force = body.recorder.arrays()["fluid_force"][1:]
+    assert len(force) >= 2
+    assert np.mean(force[:, 1]) == pytest.approx(body.mass * 9.81, rel=0.01)

@@ -57,6 +57,8 @@ def test_body_in_a_3d_tank_sits_on_the_centreline(tmp_path):
     assert body.x[0] == pytest.approx(0.5) and body.x[2] == pytest.approx(0.25)
     # G sits 0.05 m above the keel, the keel at the draft below the still surface
     assert body.x[1] == pytest.approx(-0.1 + 0.05, abs=1e-9)
+    # the mean water level is watched away from the hull's waterline (0.34-0.66 m), where the surface is the hull
+    assert len(scene.level_x) > 0 and np.all(np.abs(scene.level_x - 0.5) > 0.16)
 
 
 def test_negative_amplitude_is_refused_with_its_key():

@@ -22,11 +22,13 @@ import trimesh
 from .frames import DOF_NAMES, DOFS_2D
 from .hydrostatics import GRAVITY, Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
 from .mesh import load_mesh
-from .particles import default_layers, sample_mesh, sample_polygon
+from .particles import default_layers, lattice_mesh, sample_mesh, sample_polygon
 from .rigid import LinearSpring, RigidBody
 from .section import hull_section, validate_polygon
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+# 3D hull particle layouts (``body.sampling``)
+SAMPLERS = {"lattice": lattice_mesh, "surface": sample_mesh}
 """Length units accepted in hull metadata, with their factor to metres."""
 
 
@@ -141,7 +143,7 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
                      dim: int = 2, dx: float = 0.01, rho0: float = 1000.0, *, z: float = 0.0,
                      radii_of_gyration=None, tank=None, n_layers=None, h_over_dx: float = 1.3, g: float = GRAVITY,
                      prescribed=None, section_axis: str = "z", group: int = 0, name: str | None = None,
-                     release_time: float = 0.0) -> RigidBody:
+                     release_time: float = 0.0, sampling: str = "lattice") -> RigidBody:
     """Build a floating rigid body at its hydrostatic equilibrium, ready to be a solver driven group.
 
     ``mesh``: a mesh file (STL/OBJ/PLY, tank axes, metres), a hull metadata ``.toml`` file
@@ -159,7 +161,8 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
     yaw (m) about G (default: uniform solid); ``tank``: (lo, hi) corners of the fluid domain
     (m) that the body must lie in; ``prescribed``: callable t -> (disp6, vel6, acc6), e.g.
     :class:`ForcedOscillation`; ``release_time``: s the body is held at its initial pose (see
-    :class:`RigidBody`).  The returned body has ``hydrostatics`` (the
+    :class:`RigidBody`); ``sampling``: the 3D particle layout, ``"lattice"`` (``lattice_mesh``)
+    or ``"surface"`` (``sample_mesh``).  The returned body has ``hydrostatics`` (the
     :class:`Equilibrium`) and ``outline`` (polygon in 2D, mesh in 3D) attributes; after
     concatenating its ``particles()`` into the scene call ``place_indices(start)``.
     """
@@ -233,7 +236,9 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
         eq = equilibrium_3d(trimesh_obj, mass, cog3, rho=rho0, g=g, free_heel="roll" in dofs,
                             free_trim="pitch" in dofs)
         _check_stability(eq, dofs, dim)
-        layout = sample_mesh(trimesh_obj, dx, n_layers or default_layers(dx, h_over_dx))
+        if sampling not in SAMPLERS:
+            raise ValueError(f"sampling: unknown hull sampling {sampling!r} (known: {', '.join(SAMPLERS)})")
+        layout = SAMPLERS[sampling](trimesh_obj, dx, n_layers or default_layers(dx, h_over_dx))
         default_inertia = _solid_inertia(trimesh_obj, mass, cog3)
         outline = trimesh_obj
     else:

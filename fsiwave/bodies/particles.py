@@ -241,6 +241,77 @@ def _thin(points: np.ndarray, radius: float) -> np.ndarray:
     return np.flatnonzero(taken)
 
 
+def _dense_surface(mesh, dx: float, rng, oversampling: int):
+    """Dense area-uniform points on a hull surface: (points (n, 3) m, area each stands for (n,) m^2, face normal (n, 3)).
+
+    ``oversampling`` random points per dx^2 plus every face centroid, so that each face passes its
+    exact area vector on (the weights of one face sum to its area; Σ S = 0 exactly).
+    """
+    triangles = np.asarray(mesh.triangles)
+    areas = np.asarray(mesh.area_faces)
+    total_area = float(areas.sum())
+    n_random = int(np.ceil(oversampling * total_area / dx ** 2))
+    face = np.concatenate([np.arange(len(areas)), rng.choice(len(areas), size=n_random, p=areas / total_area)])
+    r1 = np.concatenate([np.full(len(areas), 1.0 / 3.0), rng.random(n_random)])
+    r2 = np.concatenate([np.full(len(areas), 1.0 / 3.0), rng.random(n_random)])
+    flip = r1 + r2 > 1
+    r1[flip], r2[flip] = 1 - r1[flip], 1 - r2[flip]
+    t = triangles[face]
+    points = t[:, 0] + r1[:, None] * (t[:, 1] - t[:, 0]) + r2[:, None] * (t[:, 2] - t[:, 0])
+    weight = (areas / np.bincount(face, minlength=len(areas)))[face]
+    return points, weight, np.asarray(mesh.face_normals)[face]
+
+
+def lattice_mesh(mesh, dx: float, n_layers: int = 3, seed: int = 0, oversampling: int = 12) -> BodyParticles:
+    """Body particles of a closed hull mesh (trimesh, m) on a Cartesian lattice of spacing ``dx`` (m).
+
+    The nodes (i + 1/2) dx from the corner of a lattice centred on the hull's bounding box that lie
+    inside the hull and less than ``n_layers`` dx from its surface; layer k holds the nodes k dx to
+    (k + 1) dx deep.  The particles have exactly the volume dx^3 their mass assumes (a surface
+    sampling does not: its particle density differs from 1/dx^3 by the packing), and a box whose
+    sides are multiples of dx is filled like the fluid lattice, its surface halfway between body and
+    fluid particles.  Layer 0 carries the hull surface: every dense surface point (``_dense_surface``)
+    gives its area vector to the nearest layer-0 particle (``surface_vector``, m^2; ``surface_offset``
+    the area-weighted mean vector to those points); normals are those of the nearest surface point.
+    Depths come from the nearest dense surface point (within about 0.1 dx of the exact distance at
+    the layer boundaries).
+    """
+    if not (dx > 0 and np.isfinite(dx)):
+        raise ValueError(f"dx: must be a positive spacing, got {dx!r}")
+    if n_layers < 1:
+        raise ValueError(f"n_layers: must be at least 1, got {n_layers!r}")
+    lo, hi = np.asarray(mesh.bounds, dtype=float)
+    cells = np.maximum(np.round((hi - lo) / dx).astype(int), 1)
+    start = lo + 0.5 * ((hi - lo) - cells * dx) + 0.5 * dx
+    axes = [start[d] + dx * np.arange(cells[d]) for d in range(3)]
+    nodes = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    dense, dense_weight, dense_normal = _dense_surface(mesh, dx, np.random.default_rng(seed), oversampling)
+    depth, nearest = cKDTree(dense).query(nodes)
+    near = depth < n_layers * dx
+    nodes, depth, nearest = nodes[near], depth[near], nearest[near]
+    inside = winding_number(nodes, np.asarray(mesh.triangles)) > 0.5
+    nodes, depth, nearest = nodes[inside], depth[inside], nearest[inside]
+    if len(nodes) == 0:
+        raise ValueError(f"dx: spacing {dx} is too coarse for the body (no lattice node lies inside it)")
+    layer = np.minimum((depth / dx).astype(int), n_layers - 1)
+    normals = dense_normal[nearest].copy()
+    surface_vector = np.zeros_like(nodes)
+    surface_offset = np.zeros_like(nodes)
+    outer = np.flatnonzero(layer == 0)
+    if len(outer) == 0:
+        raise ValueError(f"dx: spacing {dx} is too coarse for the body (no lattice node near its surface)")
+    owner = outer[cKDTree(nodes[outer]).query(dense)[1]]
+    np.add.at(surface_vector, owner, dense_weight[:, None] * dense_normal)
+    np.add.at(surface_offset, owner, dense_weight[:, None] * (dense - nodes[owner]))
+    area = np.bincount(owner, weights=dense_weight, minlength=len(nodes))
+    has_area = area > 0
+    surface_offset[has_area] /= area[has_area, None]
+    length = np.linalg.norm(surface_vector, axis=1)
+    normals[length > 0] = surface_vector[length > 0] / length[length > 0, None]
+    return BodyParticles(positions=nodes, normals=normals, layer=layer, surface_vector=surface_vector,
+                         surface_offset=surface_offset, dx=float(dx))
+
+
 def sample_mesh(mesh, dx: float, n_layers: int = 3, seed: int = 0, oversampling: int = 12) -> BodyParticles:
     """Body particles of a closed hull mesh (trimesh, m) at spacing about ``dx`` (m), deterministic for a ``seed``.
 
@@ -256,26 +327,14 @@ def sample_mesh(mesh, dx: float, n_layers: int = 3, seed: int = 0, oversampling:
         raise ValueError(f"dx: must be a positive spacing, got {dx!r}")
     rng = np.random.default_rng(seed)
     triangles = np.asarray(mesh.triangles)
-    areas = np.asarray(mesh.area_faces)
-    face_normals = np.asarray(mesh.face_normals)
-    total_area = float(areas.sum())
-    n_random = int(np.ceil(oversampling * total_area / dx ** 2))
-    # every face centroid is a dense point too, so each face passes its exact area vector on (Σ S = 0 exactly)
-    face = np.concatenate([np.arange(len(areas)), rng.choice(len(areas), size=n_random, p=areas / total_area)])
-    r1 = np.concatenate([np.full(len(areas), 1.0 / 3.0), rng.random(n_random)])
-    r2 = np.concatenate([np.full(len(areas), 1.0 / 3.0), rng.random(n_random)])
-    flip = r1 + r2 > 1
-    r1[flip], r2[flip] = 1 - r1[flip], 1 - r2[flip]
-    t = triangles[face]
-    dense = t[:, 0] + r1[:, None] * (t[:, 1] - t[:, 0]) + r2[:, None] * (t[:, 2] - t[:, 0])
-    dense_weight = (areas / np.bincount(face, minlength=len(areas)))[face]
+    dense, dense_weight, dense_normal = _dense_surface(mesh, dx, rng, oversampling)
     order = rng.permutation(len(dense))  # thinning in random order avoids face-by-face artefacts
     kept = order[_thin(dense[order], 0.85 * dx)]
     surface = dense[kept]
     surface_tree = cKDTree(surface)
     owner = surface_tree.query(dense)[1]
     vector = np.zeros_like(surface)
-    np.add.at(vector, owner, dense_weight[:, None] * face_normals[face])
+    np.add.at(vector, owner, dense_weight[:, None] * dense_normal)
     normals = vector / np.maximum(np.linalg.norm(vector, axis=1), 1e-300)[:, None]
     all_pos, all_nrm, all_layer, all_vec, all_off = [], [], [], [], []
     for k in range(n_layers):

@@ -79,7 +79,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
                                 dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=RHO0,
                                 z=0.5 * config.tank.width if dim == 3 else 0.0,  # 3D: on the tank's centreline
                                 n_layers=layers, h_over_dx=config.sph.h_factor, g=GRAVITY, group=group,
-                                release_time=cb.release,
+                                release_time=cb.release, sampling=cb.sampling,
                                 tank=((float(params.domain_min[0]), -h + dx) + ((0.0,) if dim == 3 else ()),
                                       (x_hi, math.inf) + ((config.tank.width,) if dim == 3 else ())))
     except ValueError as exc:
@@ -117,11 +117,18 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     if config.body.slip != "tank":
         params = dataclasses.replace(params, body_slip=config.body.slip)
 
+    # the mean-level stations skip the hull's waterline (with a kernel support's margin): the surface there is
+    # the hull's, not the water's
+    x_hull = solid.pos[:, 0]
+    margin = 2 * config.sph.h_factor * dx
+    level_x = np.asarray(scene.level_x)
+    level_x = level_x[(level_x < x_hull.min() - margin) | (level_x > x_hull.max() + margin)]
+
     info = dict(scene.info)
     info.update({"body_mass": float(body.mass), "body_x": float(body.x[0]), "body_y": float(body.x[1]),
                  "body_particles": int(solid.n), "fluid_removed": int(np.count_nonzero(~keep))})
     return dataclasses.replace(scene, config=config, particles=particles, params=params, driven=tuple(driven),
-                               info=info)
+                               info=info, level_x=level_x)
 
 
 def add_pedal_relaxation(scene: Scene, half_width: float, sigma_max: float, n_table: int = 64,

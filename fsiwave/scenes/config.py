@@ -169,6 +169,9 @@ class BodyConfig:
                           "(the fluid settles around it first)")
     slip: str = _key("tank", "wall condition on the hull: tank (the tank walls' own: no-slip in a pedal tank, "
                      "free-slip in a paddle tank), no-slip or free-slip", choices=("tank", "no-slip", "free-slip"))
+    sampling: str = _key("lattice", "3D hull particles: lattice (Cartesian nodes of spacing dx inside the hull, "
+                         "volume dx^3 each) or surface (layers under a dart-thrown surface sample)",
+                         choices=("lattice", "surface"))
 
     @property
     def spring_stiffness(self) -> dict:
