@@ -69,11 +69,15 @@ fit_periods = 1.0
 
 def tank_size(dx: float, sampling: str) -> tuple:
     """(length, width) m of the tank: with the lattice sampling, about 1.0 x 0.5 m with the box's faces
-    halfway between fluid lattice nodes (a whole number of spacings from the tank's edges), as in 2D; the
-    surface-sampled runs kept the 1.0 x 0.5 m tank."""
+    halfway between fluid lattice nodes (a whole number of spacings from the tank's edges) where the box's
+    side is a whole number of spacings, as in 2D; the surface-sampled runs kept the 1.0 x 0.5 m tank."""
+    def aligned(side, margin):  # a whole number of spacings of fluid beside a side that is one too
+        n = side / dx
+        return side + 2 * dx * round(margin / dx) if abs(n - round(n)) < 1e-6 else side + 2 * margin
+
     if sampling == "surface":
         return 1.0, 0.5
-    return 0.32 + 2 * dx * round(0.34 / dx), 0.2 + 2 * dx * round(0.15 / dx)
+    return aligned(0.32, 0.34), aligned(0.2, 0.15)
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,

@@ -125,3 +125,31 @@ def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
     force = body.recorder.arrays()["fluid_force"][1:]
     assert len(force) >= 2
     assert np.mean(force[:, 1]) == pytest.approx(body.mass * 9.81, rel=0.01)
+
+
+def test_a_simulation_records_the_surface_pressure_integral_beside_the_pairwise_force(tmp_path):
+    """2D box at its 0.1 m draft in a still pedal tank, run through Simulation: both force histories of the
+    /body/ group carry the weight (the pressure integral −Σ p_s S of the layer-0 particles to 2 %)."""
+    import h5py
+
+    from fsiwave.bodies.hullforms import box_mesh
+    from fsiwave.scenes import build_scene, load_config
+    from fsiwave.simulation import Simulation
+
+    mesh = tmp_path / "box.stl"
+    box_mesh(0.32, 0.2, 0.2).export(mesh)
+    scene = build_scene(load_config(overrides=[
+        "tank.length=1.0", "tank.depth=0.3", "wave.wavelength=1.0", "wave.amplitude=0", f"sph.dx={DX}",
+        "sph.h_factor=2.0", f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.5",
+        "body.cog=[0.0, 0.05]", 'body.dofs=["heave"]', "run.periods=1", "output.fit_periods=1",
+        "output.probes_x=[0.1]", "wave.ramp_periods=0"]))
+    body = scene.driven[-1]
+    Simulation(scene, out_path=tmp_path / "run.h5", progress=False).run()
+    with h5py.File(tmp_path / "run.h5") as f:
+        t = f["body/time"][:]
+        pairwise, integral = f["body/fluid_force"][:, 1], f["body/pressure_force"][:, 1]
+    late = t > 0.2
+    weight = body.mass * 9.81
+    assert np.all(np.isfinite(integral))
+    assert np.mean(pairwise[late]) == pytest.approx(weight, rel=0.02)
+    assert np.mean(integral[late]) == pytest.approx(weight, rel=0.02)

@@ -5,7 +5,8 @@ m, attitude angles in rad; ``velocity`` (u, v, w, roll_rate, pitch_rate,
 yaw_rate) — m/s and rad/s about x, z, y; ``fluid_force`` (Fx, Fy, Fz) N and
 ``fluid_moment`` (M_roll, M_pitch, M_yaw) N m about G, i.e. about x, z, y —
 the pairwise SPH force sum; ``pressure_force``/``pressure_moment`` the same
-from the surface pressure integral (NaN when no pressure was available);
+from the surface pressure integral (of the pressure the solver last gave the body,
+``RigidBody.receive_pressure``, or of ``pressure_source``; NaN when there is none);
 ``spring_force`` (6 columns, N or N m) of the moorings.  2D values are per
 metre of breadth and their z, roll and yaw columns are zero.
 """
@@ -24,7 +25,8 @@ class BodyRecorder:
     """Collects one row per sample (every ``every``-th call of ``sample``) of a body's state and loads.
 
     ``pressure_source`` (optional callable returning the solver pressure (n,) Pa at the
-    body's particles, or None when not available yet) enables the pressure-integral columns.
+    body's particles, or None when not available yet) replaces the pressure the solver hands
+    the body (``RigidBody.wall_pressure``) in the pressure-integral columns.
     """
 
     def __init__(self, every: int = 1, pressure_source=None):
@@ -47,7 +49,8 @@ class BodyRecorder:
         rows["velocity"].append(body.velocity())
         rows["fluid_force"].append(body.fluid_force.copy())
         rows["fluid_moment"].append(_angular_columns(body.fluid_moment))
-        pressure = self.pressure_source() if self.pressure_source is not None else None
+        pressure = (self.pressure_source() if self.pressure_source is not None
+                    else getattr(body, "wall_pressure", None))
         if pressure is not None:
             force, moment = body.pressure_integral(pressure)
             rows["pressure_force"].append(force)

@@ -218,6 +218,7 @@ class RigidBody:
         self._free_lin = np.array([d in dofs for d in ("surge", "heave", "sway")])
         self._free_rot_axes = [DOF_AXIS[d] for d in ROTATIONS if d in dofs]  # tank axes index
         self.recorder = None
+        self.wall_pressure = None
         self.reset()
 
     # ------------------------------------------------------------------ state
@@ -334,6 +335,11 @@ class RigidBody:
         self._drift(dt)
         self.t = t + dt
         self._pending_dt = dt
+
+    def receive_pressure(self, pressure: np.ndarray) -> None:
+        """Take the solver's pressure (n,) Pa at the body's particles (wall-extrapolated), kept as
+        ``wall_pressure`` for the surface pressure integral the recorder writes."""
+        self.wall_pressure = np.asarray(pressure, dtype=float)
 
     def receive_forces(self, t: float, forces: np.ndarray) -> None:
         """Take the fluid force (n, dim; N, per metre in 2D) on each particle at time ``t`` and close the kick."""
@@ -462,7 +468,8 @@ class RigidBody:
 
         ``pressure`` (n,) Pa: the solver's pressure at the body particles (Adami-extrapolated);
         it is moved to the hull surface point each particle represents with the
-        hydrostatic-inertial gradient, p_s = p + ρ0 (g - a)·(x_s - x).  ``acceleration``
+        hydrostatic-inertial gradient, p_s = p + ρ0 (g - a)·(x_s - x), except at dry particles
+        (p exactly 0, no fluid within the kernel support), whose surface is at p_s = 0.  ``acceleration``
         (n, dim) of the particles defaults to the rigid acceleration.
         """
         pressure = np.asarray(pressure, dtype=float)
@@ -478,6 +485,8 @@ class RigidBody:
             acc = np.zeros_like(r)
             acc[:, :self.dim] = acceleration
         g = np.array([0.0, -self.gravity, 0.0])
-        p_surface = pressure + self.rho0 * np.einsum("ij,ij->i", g - acc, offset)
+        # a dry particle (no fluid in its support: the wall pass leaves exactly 0) stands for a dry surface at
+        # atmospheric pressure; extrapolating it to the surface would invent a suction on the hull above water
+        p_surface = np.where(pressure != 0.0, pressure + self.rho0 * np.einsum("ij,ij->i", g - acc, offset), 0.0)
         df = -p_surface[:, None] * svec
         return df.sum(axis=0), _cross(r + offset, df).sum(axis=0)

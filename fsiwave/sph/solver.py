@@ -283,6 +283,9 @@ class Solver:
     def _deliver_forces(self, t):
         dim = self.dim
         for k, grp in enumerate(self.driven):
+            take_pressure = getattr(grp, "receive_pressure", None)
+            if take_pressure is not None:  # before the forces, so that a group records both of the same step
+                take_pressure(self.p[self.inv[self._group_pub[k]]].copy())
             fn = getattr(grp, "receive_forces", None)
             if fn is not None:
                 fn(t, self.force[self.inv[self._group_pub[k]], :dim].copy())
