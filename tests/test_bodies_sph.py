@@ -103,8 +103,8 @@ def test_free_slip_hull_radiates_like_linear_theory(tmp_path):
 
 def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
     """3D box 0.32 x 0.2 x 0.2 m at its 0.1 m draft, held, dx = 0.02 m, h = 2 dx: over the first steps the
-    pairwise fluid force is the weight. The lattice hull particles have the volume dx^3 their mass assumes
-    (a dart-thrown surface sampling carries 0.956 of the weight here, 0.93 after settling in
+    pairwise fluid force is the weight (0.996 measured). The lattice hull particles have the volume dx^3
+    their mass assumes (a dart-thrown surface sampling carries 0.956 of the weight here, 0.93 after settling in
     experiments/body_equilibrium_3d.py; docs/bodies.md)."""
     from fsiwave.bodies.hullforms import box_mesh
     from fsiwave.scenes import build_scene, load_config
@@ -121,9 +121,8 @@ def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
     body = scene.driven[-1]
     solver = Solver(scene.particles, scene.params, driven=list(scene.driven))
     solver.advance(0.005)
-    # the first record, the force of the unsettled initial state (0.79 of the weight here), is left out
-    force = body.recorder.arrays()["fluid_force"][1:]
-    assert len(force) >= 2
+    force = body.recorder.arrays()["fluid_force"]  # from the initial state on
+    assert len(force) >= 3
     assert np.mean(force[:, 1]) == pytest.approx(body.mass * 9.81, rel=0.01)
 
 

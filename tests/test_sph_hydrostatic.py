@@ -65,3 +65,19 @@ def test_surface_gauge_on_a_resting_lattice():
         s = Solver(parts, prm)
         eta = s.surface_elevation(np.linspace(0.05, 0.25, 9))
         assert np.all(np.abs(eta) < 0.1 * dx), (kernel, eta / dx)
+
+
+def test_the_first_step_starts_from_the_equation_of_state_pressure():
+    # the solver sorts the particles into cell order before the first force evaluation; every fluid particle
+    # must then carry the pressure of its own density (a mask taken before the sort left a fifth of them at 0)
+    from fsiwave.sph.eos import pressure_from_density
+
+    parts, prm = still_water_tank(2, length=0.4, depth=0.2, dx=0.02, h_factor=2.0)
+    order = np.random.default_rng(3).permutation(parts.n)  # a start that is certainly not in cell order
+    shuffled = type(parts)(**{name: getattr(parts, name)[order] for name in
+                              ("pos", "vel", "rho", "pressure", "mass", "kind", "normal", "group")})
+    s = Solver(shuffled, prm)
+    fluid = s.kind == FLUID
+    expected = pressure_from_density(s.rho[fluid], prm.eos, prm.rho0, prm.c0, prm.gamma)
+    np.testing.assert_allclose(s.p[fluid], expected, rtol=1e-12)
+    assert np.all(s.p[fluid] > 0)

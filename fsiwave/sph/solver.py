@@ -192,6 +192,7 @@ class Solver:
         kern, eos, slip, body_slip = self._codes
         from .eos import pressure_from_density
 
+        fluid = self.kind == FLUID  # in the cell order the rebuild just put the arrays in
         self.p[fluid] = pressure_from_density(self.rho[fluid], prm.eos, prm.rho0, prm.c0, prm.gamma)
         self._rates()
         self._power = self._wall_power()
