@@ -19,7 +19,9 @@ The artificial viscosity α (``--alpha``, default the library's 0.01) sets the l
 for α = 0.01), which is what the SPH wave loses.
 Writes results/paddle_acceptance.csv (one row per paddle, kh and α) and the run files.
 Run: ``python experiments/paddle_acceptance.py [--alpha A] [piston|flap] [0.7|1.5|3|1.5-gentle|3-gentle|1.5-gentle-fine|0.7-fine|3-mid-fine]`` (both paddles and all
-kh by default, in turn; several processes can split the list); ``... table`` prints the CSV as Markdown.
+kh by default, in turn; several processes can split the list; ``--resume`` continues a run interrupted with
+Ctrl-C from its checkpoint, and its wall seconds and steps are then those of the resumed part);
+``... table`` prints the CSV as Markdown.
 """
 
 from __future__ import annotations
@@ -47,13 +49,13 @@ FIELDS = ["paddle", "kh", "alpha", "wavelength", "wave_height", "dx", "wave_heig
           "decay_per_wavelength", "particles", "steps", "wall_seconds"]
 
 
-def run_case(paddle: str, key: str, alpha: float = 0.01) -> dict:
+def run_case(paddle: str, key: str, alpha: float = 0.01, resume: bool = False) -> dict:
     wavelength, height, n_depth = CASES[key]
     dx = DEPTH / n_depth
     probes = np.concatenate([np.arange(0.1, 1.0, 0.05), np.arange(1.0, 2.0001, 0.1)]) * wavelength
     text = paddle_toml(paddle, DEPTH, wavelength, height / 2, dx, 2.6 * wavelength, "damping", 0.6 * wavelength,
                        periods=PERIODS, ramp=1.0, fit=1.5, probes=probes, h_factor=H_FACTOR, alpha=alpha)
-    scene, result, wall = run_text(text, f"paddle_acceptance_{paddle}_kh{key}_alpha{alpha:g}")
+    scene, result, wall = run_text(text, f"paddle_acceptance_{paddle}_kh{key}_alpha{alpha:g}", resume=resume)
     x, amp = np.asarray(result.probes_x), np.asarray(result.amplitude)
     design = scene.theory
     ratio = amp[(x >= wavelength - 1e-9) & (x <= 2 * wavelength + 1e-9)] / design.amplitude
@@ -115,9 +117,11 @@ if __name__ == "__main__":
         k = args.index("--alpha")
         alpha = float(args[k + 1])
         del args[k:k + 2]
+    resume = "--resume" in args  # continue interrupted runs from their checkpoints
+    args = [a for a in args if a != "--resume"]
     paddles = [a for a in args if a in ("piston", "flap")] or ["piston", "flap"]
     keys = [a for a in args if a in CASES] or list(CASES)
     RESULTS.mkdir(parents=True, exist_ok=True)
     for key in keys:
         for paddle in paddles:
-            record(run_case(paddle, key, alpha))
+            record(run_case(paddle, key, alpha, resume))

@@ -59,10 +59,13 @@ fit_periods = {fit!r}
 """
 
 
-def run_text(text: str, name: str | None = None, write: bool = True):
+def run_text(text: str, name: str | None = None, write: bool = True, resume: bool = False):
     """Build and run the scene of TOML ``text``; the run file goes to results/<name>.h5. Returns
-    (scene, result, wall seconds)."""
-    config = load_config(text=text)
+    (scene, result, wall seconds). ``resume``: continue from results/<name>.checkpoint.h5 where an
+    interrupted run (Ctrl-C or SIGINT) left one (``run.restart``)."""
+    checkpoint = RESULTS / f"{name}.checkpoint.h5" if name else None
+    restart = [f"run.restart='{checkpoint.as_posix()}'"] if resume and checkpoint and checkpoint.exists() else []
+    config = load_config(text=text, overrides=restart)
     scene = build_scene(config)
     start = time.perf_counter()
     out = RESULTS / f"{name}.h5" if (write and name) else None
