@@ -27,9 +27,9 @@ from .rigid import LinearSpring, RigidBody
 from .section import hull_section, validate_polygon
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
-# 3D hull particle layouts (``body.sampling``)
-SAMPLERS = {"lattice": lattice_mesh, "surface": sample_mesh}
 """Length units accepted in hull metadata, with their factor to metres."""
+SAMPLERS = {"lattice": lattice_mesh, "surface": sample_mesh}
+"""3D hull particle layouts by ``body.sampling`` name."""
 
 
 @dataclass(frozen=True)
