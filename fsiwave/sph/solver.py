@@ -286,7 +286,7 @@ class Solver:
         for k, grp in enumerate(self.driven):
             take_pressure = getattr(grp, "receive_pressure", None)
             if take_pressure is not None:  # before the forces, so that a group records both of the same step
-                take_pressure(self.p[self.inv[self._group_pub[k]]].copy())
+                take_pressure(self.p[self.inv[self._group_pub[k]]])  # fancy indexing: already a copy
             fn = getattr(grp, "receive_forces", None)
             if fn is not None:
                 fn(t, self.force[self.inv[self._group_pub[k]], :dim].copy())
