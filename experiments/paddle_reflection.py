@@ -8,7 +8,13 @@ a 1.6 m working section, then the absorber: damping zone 1.0 m (automatic streng
 0.2 whose toe is 1.6 m from the paddle (it reaches the still level 1.2 m further on). Probes at
 0.7..1.3 m every 0.15 m; the run lasts until the wave reflected from the absorber has reached the probes
 and been steady for two periods. Writes results/paddle_reflection.csv and .png.
-Run: python experiments/paddle_reflection.py [damping|slope]; ``... analyse`` re-derives the table from the run files.
+
+``--fine`` is the setting of the paddle acceptance runs instead: dx = 0.01 m (h/dx = 24), h_sml = 2 dx,
+α = 0.002, a = 10 mm (H/dx = 2) and λ = 0.7, 1.0, 1.5, 2.0, 3.0 m (kh = 2.15 … 0.50), run files and table
+with the suffix ``_fine``; ``--zone-wavelengths N`` makes the damping zone N wavelengths long (suffix
+``_zone<N>``) instead of 1.0 m.
+Run: python experiments/paddle_reflection.py [--fine] [--zone-wavelengths N] [damping|slope] [λ ...];
+``... analyse`` re-derives the table from the run files.
 """
 
 from __future__ import annotations
@@ -16,44 +22,64 @@ from __future__ import annotations
 import csv
 import math
 import sys
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from fsiwave.analysis.reflection import separate_amplitudes
 from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
-DEPTH, DX, WORK = 0.24, 0.02, 1.6
-WAVELENGTHS = (0.7, 1.0, 1.5)
+DEPTH, WORK = 0.24, 1.6
 PROBES = np.array([0.7, 0.85, 1.0, 1.15, 1.3])
 ABSORBERS = {"damping": dict(absorber="damping", absorber_length=1.0),
              "slope": dict(absorber="slope", absorber_length=1.5, slope=0.2)}
 
 
-def run_case(kind, wavelength):
+@dataclass(frozen=True)
+class Setting:
+    """Resolution and wave of a set of runs: spacing (m), smoothing length / dx (None: the library's),
+    artificial viscosity, wave amplitude (m; None: H/λ = 0.03), wavelengths (m), damping-zone length in
+    wavelengths (None: the 1.0 m of ``ABSORBERS``) and the file-name suffix."""
+
+    dx: float = 0.02
+    h_factor: float | None = None
+    alpha: float = 0.01
+    amplitude: float | None = None
+    wavelengths: tuple = (0.7, 1.0, 1.5)
+    zone_wavelengths: float | None = None
+    suffix: str = ""
+
+    def wave_amplitude(self, wavelength):
+        return 0.015 * wavelength if self.amplitude is None else self.amplitude
+
+    def absorber(self, kind, wavelength):
+        spec = dict(ABSORBERS[kind])
+        if kind == "damping" and self.zone_wavelengths:
+            spec["absorber_length"] = round(self.zone_wavelengths * wavelength, 9)
+        return spec
+
+
+COARSE = Setting()
+FINE = Setting(dx=0.01, h_factor=2.0, alpha=0.002, amplitude=0.01, wavelengths=(0.7, 1.0, 1.5, 2.0, 3.0),
+               suffix="_fine")
+
+
+def run_case(kind, wavelength, setting=COARSE):
     k = 2 * math.pi / wavelength
     kh = k * DEPTH
     omega = math.sqrt(9.81 * k * math.tanh(kh))
     period = 2 * math.pi / omega
     cg = 0.5 * omega / k * (1 + 2 * kh / math.sinh(2 * kh))
-    spec = ABSORBERS[kind]
+    spec = setting.absorber(kind, wavelength)
     # front to the absorber's far end and back to the farthest probe from the paddle, then two steady periods
     travel = (WORK + spec["absorber_length"] + (WORK + spec["absorber_length"] - PROBES[0])) / cg
     periods = math.ceil(1.5 + travel / period + 2.0)
-    text = paddle_toml("piston", DEPTH, wavelength, 0.015 * wavelength, DX, WORK + spec["absorber_length"],
-                       periods=float(periods), ramp=1.5, fit=2.0, probes=PROBES, **spec)
-    scene, result, wall = run_text(text, f"paddle_reflection_{kind}_{wavelength:g}")
-    amps = result.fit.complex_amplitude
-    # the fitted complex amplitude is of e^{-iωt}; separation expects the same convention
-    mf = separate_amplitudes(PROBES, amps, k, x_reference=PROBES[0])
-    gs = separate_amplitudes(PROBES[[0, 2]], amps[[0, 2]], k, x_reference=PROBES[0])
-    row = dict(absorber=kind, wavelength=wavelength, period=period, kh=kh, periods_run=periods,
-               reflection_mansard_funke=float(mf.reflection_coefficient), quality_mf=float(mf.quality),
-               residual_mf=float(mf.residual), reflection_goda_suzuki=float(gs.reflection_coefficient),
-               quality_gs=float(gs.quality), incident_amplitude=float(abs(mf.incident)),
-               target_amplitude=scene.theory_amplitude, particles=result.particles, steps=result.steps,
-               wall_seconds=wall)
-    print(row, flush=True)
-    return row
+    text = paddle_toml("piston", DEPTH, wavelength, setting.wave_amplitude(wavelength), setting.dx,
+                       WORK + spec["absorber_length"], periods=float(periods), ramp=1.5, fit=2.0, probes=PROBES,
+                       alpha=setting.alpha, h_factor=setting.h_factor, **spec)
+    scene, result, wall = run_text(text, f"paddle_reflection_{kind}_{wavelength:g}{setting.suffix}")
+    print(dict(absorber=kind, wavelength=wavelength, period=period, particles=result.particles,
+               steps=result.steps, wall_seconds=wall), flush=True)
 
 
 def decaying_separation(x, amplitudes, k, deltas=np.linspace(0.0, 1.5, 301)):
@@ -71,17 +97,17 @@ def decaying_separation(x, amplitudes, k, deltas=np.linspace(0.0, 1.5, 301)):
     return best
 
 
-def analyse():
-    """Re-derive the reflection coefficients of every run file present (three estimators) and rewrite
-    results/paddle_reflection.csv; returns the rows."""
+def analyse(setting=COARSE):
+    """Re-derive the reflection coefficients of every run file of ``setting`` present (three estimators)
+    and rewrite results/paddle_reflection<suffix>.csv; returns the rows."""
     import h5py
 
     from fsiwave.analysis.harmonics import fit_last_periods
 
     rows = []
     for kind in ABSORBERS:
-        for lam in WAVELENGTHS:
-            path = RESULTS / f"paddle_reflection_{kind}_{lam:g}.h5"
+        for lam in setting.wavelengths:
+            path = RESULTS / f"paddle_reflection_{kind}_{lam:g}{setting.suffix}.h5"
             if not path.exists():
                 continue
             with h5py.File(path, "r") as f:
@@ -95,41 +121,61 @@ def analyse():
             gs = separate_amplitudes(x[[0, 2]], amps[[0, 2]], k, x_reference=x[0])
             r_decay, delta, res_decay = decaying_separation(x, amps, k)
             rows.append(dict(absorber=kind, wavelength=lam, period=2 * math.pi / omega, kh=k * DEPTH,
+                             absorber_length=setting.absorber(kind, lam)["absorber_length"], dx=setting.dx,
                              reflection_mansard_funke=float(mf.reflection_coefficient),
                              residual_mf=float(mf.residual),
                              reflection_goda_suzuki=float(gs.reflection_coefficient), quality_gs=float(gs.quality),
                              reflection_with_decay=r_decay, decay_per_m=delta, residual_with_decay=res_decay,
-                             incident_amplitude=float(abs(mf.incident)), target_amplitude=0.015 * lam,
+                             incident_amplitude=float(abs(mf.incident)),
+                             target_amplitude=setting.wave_amplitude(lam),
                              particles=particles, steps=steps, wall_seconds=wall))
-    write_rows(RESULTS / "paddle_reflection.csv", rows)
+    if rows:
+        write_rows(RESULTS / f"paddle_reflection{setting.suffix}.csv", rows)
     for r in rows:
         print({k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()})
     return rows
 
 
+def parse(argv):
+    """(setting, absorbers, analyse only) from the command line (see the module docstring)."""
+    args = list(argv[1:])
+    setting = COARSE
+    if "--fine" in args:
+        args.remove("--fine")
+        setting = FINE
+    if "--zone-wavelengths" in args:
+        k = args.index("--zone-wavelengths")
+        zone = float(args[k + 1])
+        del args[k:k + 2]
+        setting = replace(setting, zone_wavelengths=zone, suffix=f"{setting.suffix}_zone{zone:g}")
+    analyse_only = "analyse" in args
+    kinds = [a for a in args if a in ABSORBERS] or list(ABSORBERS)
+    wavelengths = tuple(float(a) for a in args if a not in ABSORBERS and a != "analyse")
+    if wavelengths:
+        setting = replace(setting, wavelengths=wavelengths)
+    return setting, kinds, analyse_only
+
+
 def main(argv):
-    if argv[1:] == ["analyse"]:
-        analyse()
-        plot()
-        return
-    kinds = argv[1:] or list(ABSORBERS)
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    for kind in kinds:
-        for lam in WAVELENGTHS:
-            run_case(kind, lam)
-    analyse()
-    plot()
+    setting, kinds, analyse_only = parse(argv)
+    if not analyse_only:
+        RESULTS.mkdir(parents=True, exist_ok=True)
+        for kind in kinds:
+            for lam in setting.wavelengths:
+                run_case(kind, lam, setting)
+    analyse(setting)
+    plot(setting)
 
 
-def plot():
-    """Figure from the CSV files present."""
+def plot(setting=COARSE):
+    """Figure from the CSV file of ``setting``, if present."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6, 4))
-    path = RESULTS / "paddle_reflection.csv"
+    path = RESULTS / f"paddle_reflection{setting.suffix}.csv"
     all_rows = list(csv.DictReader(open(path))) if path.exists() else []
     for kind, colour in zip(ABSORBERS, ("C0", "C1")):
         rows = [r for r in all_rows if r["absorber"] == kind]
@@ -144,9 +190,10 @@ def plot():
     ax.axhline(0.05, color="k", lw=0.8, ls=":")
     ax.set_xlabel("wave period T (s)")
     ax.set_ylabel("reflection coefficient |A_R| / |A_I|")
+    ax.set_title(f"dx = {setting.dx * 1000:g} mm", fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(RESULTS / "paddle_reflection.png", dpi=120)
+    fig.savefig(RESULTS / f"paddle_reflection{setting.suffix}.png", dpi=120)
 
 
 if __name__ == "__main__":

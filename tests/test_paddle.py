@@ -102,6 +102,18 @@ def test_damping_zone_at_the_far_end():
     assert _scene("beach.strength=7.5").driven[1].sigma_max == 7.5
 
 
+def test_a_damping_zone_much_shorter_than_the_wave_is_warned_about():
+    # measured (docs/paddle.md): 4.9 % reflection at 0.67 λ, 13 % at 0.5 λ; one wavelength 1–2 %
+    with pytest.warns(UserWarning, match=r"beach.length: the damping zone of 0.5 m is 0.50 of the wavelength"):
+        _scene("beach.length=0.5")
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _scene("beach.length=0")  # the default: one wavelength
+        _scene("beach.length=0.7")
+        _scene("beach.type=slope", "beach.slope=0.25", "beach.length=0.5")
+
+
 def test_raised_hinge_leaves_a_fixed_wall_below_it():
     scene = _scene("paddle.type=flap", "paddle.hinge_height=0.1")
     p = scene.particles

@@ -23,11 +23,14 @@ unless ``paddle.stroke`` is given (then the wave follows from it). The paddle st
 ``wave.ramp_periods`` cosine ramp. Refused with a :class:`ConfigError` naming the key: a stroke larger
 than the depth, a wave above the breaking limit H/λ > 0.14 tanh kh, a hinge at or above the still water
 or below the bottom, a 3D tank. Empty ``output.probes_x`` puts probes every λ/10 along the whole tank.
+A damping zone shorter than :data:`SHORT_DAMPING_ZONE` wavelengths gets a warning: its reflection grows
+quickly below one wavelength (docs/paddle.md, "Absorbers").
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -43,6 +46,9 @@ RHO0 = 1000.0
 """Reference density of water (kg/m^3)."""
 TAIT_GAMMA = 7.0
 """Exponent of the Tait equation of state used by the paddle tank."""
+SHORT_DAMPING_ZONE = 0.65
+"""Damping zones shorter than this many wavelengths are warned about: measured reflection (dx = 10 mm,
+h = 0.24 m, automatic strength) 1.1 % at one wavelength, 4.9 % at 0.67 λ, 13 % at 0.5 λ, 27 % at 0.33 λ."""
 DAMPING_TARGET = 0.01
 """Automatic sponge strength: the round-trip amplitude decay through the zone predicted by
 exp(-sigma_max L_d / (3 c_g)) (velocity relaxation removes energy at rate sigma, amplitude at sigma/2,
@@ -243,6 +249,10 @@ def build(config: Config) -> Scene:
         info_beach = {"beach_toe_x": toe, "beach_slope": slope, "beach_top_y": crest}
     else:
         x_start = length_f - absorber
+        if absorber < SHORT_DAMPING_ZONE * wave.wavelength:
+            warnings.warn(f"beach.length: the damping zone of {absorber:g} m is {absorber / wave.wavelength:.2f} "
+                          f"of the wavelength; under {SHORT_DAMPING_ZONE:g} λ it reflects more than about 5 % "
+                          f"(13 % at 0.5 λ); one wavelength (beach.length = 0) reflects about 1–2 %", stacklevel=2)
         sigma_max = beach.strength if beach.strength > 0 else automatic_damping_rate(design.group_speed, absorber)
         driven_extra.append(DampingZone(x_start=x_start, length=absorber, sigma_max=sigma_max, dim=2))
         info_beach = {"damping_x_start": x_start, "damping_length": absorber, "damping_sigma_max": sigma_max}
