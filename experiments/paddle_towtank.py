@@ -12,7 +12,9 @@ cores), so the required spacing is extrapolated from the three runs: from the lo
 a 10 % loss.
 
 Writes results/paddle_towtank.csv (amplitude vs distance per D), results/paddle_towtank_loss.csv,
-results/paddle_towtank.png and the run files. Run: python experiments/paddle_towtank.py [D ...]
+results/paddle_towtank.png and the run files. ``--h2``: the paddle acceptance setting, h_sml = 2 dx and
+α = 0.002, instead of the library's 1.3 dx and 0.01 (every file name ends ``_h2``).
+Run: python experiments/paddle_towtank.py [--h2] [D ...]
 """
 
 from __future__ import annotations
@@ -27,13 +29,16 @@ from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
 LENGTH, DEPTH, WAVELENGTH, AMPLITUDE = 520.0, 40.0, 60.0, 2.0
 SPACINGS = (4.0, 40.0 / 14.0, 2.0)
+#: file-name suffix -> (h_factor, alpha): the library's defaults, and the paddle acceptance setting
+SETTINGS = {"": (None, 0.01), "_h2": (2.0, 0.002)}
 
 
-def run_spacing(dx):
+def run_spacing(dx, suffix=""):
     probes = np.arange(15.0, 420.0 + 1e-9, 7.5)
+    h_factor, alpha = SETTINGS[suffix]
     text = paddle_toml("flap", DEPTH, WAVELENGTH, AMPLITUDE, dx, LENGTH, "damping", WAVELENGTH, periods=16.0,
-                       ramp=2.0, fit=2.0, probes=probes)
-    scene, result, wall = run_text(text, f"paddle_towtank_D{dx:.3g}")
+                       ramp=2.0, fit=2.0, probes=probes, h_factor=h_factor, alpha=alpha)
+    scene, result, wall = run_text(text, f"paddle_towtank_D{dx:.3g}{suffix}")
     return scene, result, wall
 
 
@@ -46,11 +51,13 @@ def loss_over_six(x, amp):
 
 
 def main(argv):
-    spacings = [float(a) for a in argv[1:]] or list(SPACINGS)
+    args = list(argv[1:])
+    suffix = "_h2" if "--h2" in args else ""
+    spacings = [float(a) for a in args if a != "--h2"] or list(SPACINGS)
     RESULTS.mkdir(parents=True, exist_ok=True)
     rows, losses = [], []
     for dx in spacings:
-        cache = RESULTS / f"paddle_towtank_D{dx:.4g}.csv"
+        cache = RESULTS / f"paddle_towtank_D{dx:.4g}{suffix}.csv"
         if cache.exists():  # one file per spacing, so that a long series can be run in pieces
             part = list(csv.DictReader(open(cache)))
             rows += [dict(D=float(q["D"]), x=float(q["x"]), amplitude=float(q["amplitude"]),
@@ -58,7 +65,7 @@ def main(argv):
             losses.append({k: float(v) for k, v in part[0].items() if k.startswith("run_")})
             losses[-1] = {k[4:]: v for k, v in losses[-1].items()}
             continue
-        scene, result, wall = run_spacing(dx)
+        scene, result, wall = run_spacing(dx, suffix)
         x, amp = result.probes_x, result.amplitude
         loss = loss_over_six(x, amp)
         print(f"D = {dx:.3g} m: {result.particles} particles, {result.steps} steps, {wall:.0f} s wall, "
@@ -77,7 +84,7 @@ def main(argv):
             w.writeheader()
             for i, q in enumerate(part):
                 w.writerow({**q, **({f"run_{k}": v for k, v in summary.items()} if i == 0 else {})})
-    write_rows(RESULTS / "paddle_towtank.csv", rows)
+    write_rows(RESULTS / f"paddle_towtank{suffix}.csv", rows)
     if len(losses) >= 2:
         # The amplitude decays exponentially, a = a0 exp(-delta x), so the loss saturates at 100 %: extrapolate
         # the decay rate delta = -ln(1 - loss) / (6 λ), fitted as C D^p, not the loss itself.
@@ -93,11 +100,11 @@ def main(argv):
         print(f"decay rate ≈ {math.exp(logc):.3g} D^{p:.2f} 1/m: 10 % loss over six wavelengths needs D ≈ {d10:.3g} m "
               f"(λ/D ≈ {WAVELENGTH / d10:.0f}, H/D ≈ {2 * AMPLITUDE / d10:.0f}, about "
               f"{LENGTH * DEPTH / d10 ** 2:.3g} particles in the full tank)", flush=True)
-    write_rows(RESULTS / "paddle_towtank_loss.csv", losses, fields=list(losses[-1]))
-    _plot(rows, losses)
+    write_rows(RESULTS / f"paddle_towtank_loss{suffix}.csv", losses, fields=list(losses[-1]))
+    _plot(rows, losses, suffix)
 
 
-def _plot(rows, losses):
+def _plot(rows, losses, suffix=""):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -111,10 +118,11 @@ def _plot(rows, losses):
     ax.axhline(0.9, color="k", lw=0.8, ls=":")
     ax.set_xlabel("distance from the flap / λ")
     ax.set_ylabel("a / a_Biésel")
-    ax.set_title("Tow tank (h = 40 m, λ = 60 m, a = 2 m): amplitude vs distance")
+    ax.set_title("Tow tank (h = 40 m, λ = 60 m, a = 2 m): amplitude vs distance"
+                 + (" — h = 2 dx, α = 0.002" if suffix == "_h2" else ""), fontsize=9)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(RESULTS / "paddle_towtank.png", dpi=120)
+    fig.savefig(RESULTS / f"paddle_towtank{suffix}.png", dpi=120)
 
 
 if __name__ == "__main__":
