@@ -1,0 +1,55 @@
+"""The 3D linear reference (Capytaine, the optional ``[bem]`` extra) against independent references: the
+toolkit's own mesh hydrostatics (closed forms for a box), the long-wave limit of a free hull, and the 2D
+section solver for a long prism in beam seas. Skipped when Capytaine is not installed."""
+
+import math
+
+import numpy as np
+import pytest
+import trimesh
+
+pytest.importorskip("capytaine")
+
+from fsiwave.theory.bem2d import rectangle, section_rao  # noqa: E402
+from fsiwave.theory.bem3d import TANK_MODES, hull_rao  # noqa: E402
+
+RHO, G = 1000.0, 9.81
+
+
+def _box(length, height, width, draft):
+    """A box along x (length), y up (height), z across (width), floating at ``draft``."""
+    box = trimesh.creation.box(extents=(length, height, width))
+    box.apply_translation((0.0, height / 2 - draft, 0.0))
+    return box
+
+
+def test_hydrostatic_stiffness_is_the_box_closed_form_in_tank_modes():
+    # box 0.32 x 0.2 x 0.2 m, draft 0.1, G at the centre of buoyancy: C_heave = ρ g L W,
+    # C_roll = ρ g L W³/12 (about x), C_pitch = ρ g W L³/12 (about z) — a swapped axis would show at once
+    length, width, draft = 0.32, 0.2, 0.1
+    mass = RHO * length * width * draft
+    result = hull_rao(_box(length, 0.2, width, draft), [6.0], 0.3, mass, (0.0, -draft / 2, 0.0),
+                      np.diag([0.02, 0.06, 0.05]), dofs=("heave", "roll", "pitch"), panel_size=0.04)
+    c = np.diag(result.stiffness)
+    assert c[TANK_MODES.index("heave")] == pytest.approx(RHO * G * length * width, rel=1e-3)
+    assert c[TANK_MODES.index("roll")] == pytest.approx(RHO * G * length * width ** 3 / 12, rel=1e-2)
+    assert c[TANK_MODES.index("pitch")] == pytest.approx(RHO * G * width * length ** 3 / 12, rel=1e-2)
+    assert result.free == ("heave", "roll", "pitch")
+    assert np.all(result.rao[:, [0, 2, 5]] == 0)  # held modes
+
+
+def test_free_hull_follows_a_long_wave():
+    # λ = 12 m against a 0.32 m box: heave → a, pitch → the wave slope k a (phases those of the wave)
+    length, width, draft, depth = 0.32, 0.2, 0.1, 0.3
+    mass = RHO * length * width * draft
+    k = 2 * math.pi / 12.0
+    omega = math.sqrt(G * k * math.tanh(k * depth))
+    inertia = np.diag([mass * (0.2 ** 2 + width ** 2) / 12, mass * (length ** 2 + width ** 2) / 12,
+                       mass * (length ** 2 + 0.2 ** 2) / 12])
+    result = hull_rao(_box(length, 0.2, width, draft), [omega], depth, mass, (0.0, -draft / 2, 0.0), inertia,
+                      panel_size=0.04)
+    assert result.heave_rao[0] == pytest.approx(1.0, abs=0.02)
+    assert result.pitch_rao_per_ka[0] == pytest.approx(1.0, abs=0.05)
+    # heave in phase with the crest at G; pitch (+x end up) a quarter period ahead: θ = Re(i k a e^{-iωt})
+    assert abs(np.angle(result.rao[0, 1])) < 0.05
+    assert np.angle(result.rao[0, 4] / (1j * k)) == pytest.approx(0.0, abs=0.1)
