@@ -53,3 +53,15 @@ def test_free_hull_follows_a_long_wave():
     # heave in phase with the crest at G; pitch (+x end up) a quarter period ahead: θ = Re(i k a e^{-iωt})
     assert abs(np.angle(result.rao[0, 1])) < 0.05
     assert np.angle(result.rao[0, 4] / (1j * k)) == pytest.approx(0.0, abs=0.1)
+
+
+def test_results_follow_the_callers_frequency_order():
+    # the solver sorts its frequencies; every array must still be in the order asked for
+    box = _box(0.32, 0.2, 0.2, 0.1)
+    args = (0.3, 6.4, (0.0, -0.05, 0.0), np.diag([0.02, 0.06, 0.05]))
+    up = hull_rao(box, [5.0, 8.0], *args, dofs=("heave",), panel_size=0.05)
+    down = hull_rao(box, [8.0, 5.0], *args, dofs=("heave",), panel_size=0.05)
+    # (the panel solver repeats itself to about 1e-6, not to round-off)
+    assert np.allclose(down.rao[::-1], up.rao, rtol=1e-4)
+    assert np.allclose(down.added_mass[::-1], up.added_mass, rtol=1e-4)
+    assert down.heave_rao[1] == pytest.approx(up.heave_rao[0]) and down.k[0] > down.k[1]

@@ -158,8 +158,8 @@ def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("sur
     rao_c = cpt.post_pro.rao(data, stiffness=xr.DataArray(spring_free, dims=("influenced_dof", "radiating_dof"),
                                                           coords={"influenced_dof": names, "radiating_dof": names}))
 
-    def squeeze(array, dims):  # drop the single wave direction, depth, ρ and g axes
-        array = array.isel({d: 0 for d in array.dims if d not in ("omega",) + dims})
+    def squeeze(array, dims):  # in the caller's frequency order; drop the single direction, depth, ρ, g axes
+        array = array.isel({d: 0 for d in array.dims if d not in ("omega",) + dims}).sel(omega=omega)
         return np.asarray(array.transpose("omega", *dims).values).reshape((omega.size,) + (len(names),) * len(dims))
 
     added = squeeze(data.added_mass.sel(radiating_dof=names, influenced_dof=names), ("influenced_dof", "radiating_dof"))
