@@ -12,7 +12,13 @@ after the release. Writes results/body_equilibrium_3d.json (``_dx<DX>`` for anot
 ``--sampling surface`` uses the dart-thrown surface sampling of the hull (``body.sampling``) in the old
 1.0 x 0.5 m tank; the default lattice sampling (names ending ``_lattice``) sizes the tank so that the box's
 faces lie halfway between fluid nodes (1.0 x 0.52 m at dx = 20 mm).
-Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]``.
+``--compact``: a 0.64 x 0.4 m tank 0.24 m deep (half a box length of water beside each end, half a box width
+beside each side, 7 spacings under the keel at dx = 20 mm; names end ``_compact``), a third of the
+particles, for the 20 s run; ``periods`` are then periods of the 0.64 m wave (0.646 s).
+The summary also gives the heave beside the water's own mean level (``level_relative``), which rises as
+the fluid's rest lattice settles at h = 2 dx.
+Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]
+[--compact]``; ``... analyse NAME`` adds the level-relative heave to results/NAME.json from its run file.
 """
 
 from __future__ import annotations
@@ -38,7 +44,7 @@ SCENE = """
 [tank]
 kind = "pedal"
 dim = 3
-depth = 0.3
+depth = {depth}
 length = {length}
 width = {width}
 sides = "periodic"
@@ -62,37 +68,42 @@ dofs = ["heave", "roll", "pitch"]
 release = {release}
 sampling = "{sampling}"
 [output]
-probes_x = [0.25, 0.75]
+probes_x = [{probe_a}, {probe_b}]
 fit_periods = 1.0
 """
 
 
-def tank_size(dx: float, sampling: str) -> tuple:
-    """(length, width) m of the tank: with the lattice sampling, about 1.0 x 0.5 m with the box's faces
-    halfway between fluid lattice nodes (a whole number of spacings from the tank's edges) where the box's
-    side is a whole number of spacings, as in 2D; the surface-sampled runs kept the 1.0 x 0.5 m tank."""
+def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
+    """(length, width, depth) m of the tank: with the lattice sampling, about 1.0 x 0.5 m (0.64 x 0.4 m
+    ``compact``) with the box's faces halfway between fluid lattice nodes (a whole number of spacings from
+    the tank's edges) where the box's side is a whole number of spacings, as in 2D; the surface-sampled runs
+    kept the 1.0 x 0.5 m tank."""
     def aligned(side, margin):  # a whole number of spacings of fluid beside a side that is one too
         n = side / dx
         return side + 2 * dx * round(margin / dx) if abs(n - round(n)) < 1e-6 else side + 2 * margin
 
     if sampling == "surface":
-        return 1.0, 0.5
-    return aligned(0.32, 0.34), aligned(0.2, 0.15)
+        return 1.0, 0.5, 0.3
+    if compact:
+        return aligned(0.32, 0.16), aligned(0.2, 0.1), 0.24
+    return aligned(0.32, 0.34), aligned(0.2, 0.15), 0.3
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice"):
+         sampling: str = "lattice", compact: bool = False):
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
-    length, width = tank_size(dx, sampling)
+    length, width, depth = tank_size(dx, sampling, compact)
     scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads,
                                                       release=release, shifting=shifting, sampling=sampling,
-                                                      length=round(length, 9), width=round(width, 9),
+                                                      length=round(length, 9), width=round(width, 9), depth=depth,
+                                                      probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
                                                       x=round(length / 2, 9))))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     name += "_lattice" if sampling == "lattice" else ""
+    name += "_compact" if compact else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -112,7 +123,7 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     held_force = {f"{lo:g}-{hi:g} s": float(np.mean(data["fluid_force"][(t > lo) & (t < hi) & ~free, 1]) / weight)
                   for lo, hi in ((0.1, 0.2), (0.2, 0.4), (0.4, 0.8)) if np.any((t > lo) & (t < hi) & ~free)}
     summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "shifting": shifting,
-               "sampling": sampling, "length": length, "width": width, "t_end": float(t[-1]),
+               "sampling": sampling, "length": length, "width": width, "depth": depth, "t_end": float(t[-1]),
                "particles": result.particles, "steps": result.steps, "wall_seconds": wall,
                "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / weight),
                "held_Fy_over_weight": held_force}
@@ -122,12 +133,47 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
                         "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3])))),
                         "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4])))),
                         "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]})
+        summary.update(level_relative(RESULTS / f"{name}.h5", release))
     (RESULTS / f"{name}.json").write_text(json.dumps(summary, indent=1))
     print({k: v for k, v in summary.items() if k != "heave_series"})
 
 
+def level_relative(path, release: float = 0.0, window: float = 2.0) -> dict:
+    """The box's heave beside the water's own mean level, from run file ``path``: the mean level (m, the
+    average surface elevation at the stations clear of the hull, ``/diagnostics/mean_level``) drifts as the
+    fluid's rest lattice settles, and a floating box rises with it. Returns, per ``window`` seconds after the
+    release, the mean heave and mean level (mm), and the largest |heave - level| over the draft after the
+    first window (the draft change once the start-up transient has passed)."""
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        t_body, heave = f["body/time"][()], f["body/motion"][:, 1] - f["body/motion"][0, 1]
+        t_level, level = f["time"][()], f["diagnostics/mean_level"][()]
+    level_at_body = np.interp(t_body, t_level, level)
+    windows = []
+    for lo in np.arange(release, t_body[-1] - 1e-9, window):
+        sel = (t_body >= lo) & (t_body < lo + window)
+        windows.append([float(lo), float(lo + window), float(1e3 * np.mean(heave[sel])),
+                        float(1e3 * np.mean(level_at_body[sel]))])
+    later = t_body >= release + window
+    relative = heave[later] - level_at_body[later]
+    return {"windows_s_heave_mm_level_mm": windows,
+            "max_abs_heave_minus_level_over_draft_after_first_window":
+                float(np.max(np.abs(relative)) / DRAFT) if np.any(later) else float("nan")}
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
+    if args[:1] == ["analyse"]:  # add the level-relative heave to an existing result: analyse NAME [release]
+        path = RESULTS / f"{args[1]}.json"
+        summary = json.loads(path.read_text())
+        summary.update(level_relative(RESULTS / f"{args[1]}.h5", summary.get("release", 0.0)))
+        path.write_text(json.dumps(summary, indent=1))
+        print({k: v for k, v in summary.items() if k != "heave_series"})
+        sys.exit()
+    compact = "--compact" in args
+    if compact:
+        args.remove("--compact")
     sampling = "lattice"
     if "--sampling" in args:
         k = args.index("--sampling")
@@ -135,4 +181,4 @@ if __name__ == "__main__":
         del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0, sampling)
+         float(args[4]) if len(args) > 4 else 0.0, sampling, compact)

@@ -64,4 +64,4 @@ def test_results_follow_the_callers_frequency_order():
     # (the panel solver repeats itself to about 1e-6, not to round-off)
     assert np.allclose(down.rao[::-1], up.rao, rtol=1e-4)
     assert np.allclose(down.added_mass[::-1], up.added_mass, rtol=1e-4)
-    assert down.heave_rao[1] == pytest.approx(up.heave_rao[0]) and down.k[0] > down.k[1]
+    assert down.heave_rao[1] == pytest.approx(up.heave_rao[0], rel=1e-4) and down.k[0] > down.k[1]

@@ -135,28 +135,31 @@ def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("sur
     body = cpt.FloatingBody(mesh=immersed, lid_mesh=immersed.generate_lid(z=-0.01 * panel_size),
                             dofs=cpt.rigid_body_dofs(rotation_center=g_c), center_of_mass=g_c, mass=mass)
     free = tuple(d for d in TANK_MODES if d in dofs)
-    names = [_CAPYTAINE_NAMES[TANK_MODES.index(d)] for d in free]
+    own = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")  # Capytaine's order, kept for every array below
+    names = [n for n in own if TANK_MODES[_CAPYTAINE_NAMES.index(n)] in free]
     body = body.with_only_dofs(names)
 
-    index = [TANK_MODES.index(d) for d in free]
+    index = [_CAPYTAINE_NAMES.index(n) for n in names]  # tank mode of each Capytaine mode
     sign = _SIGN[index]
-    inertia_c = _TO_CAPYTAINE @ inertia @ _TO_CAPYTAINE.T
-    mass_c = np.zeros((6, 6))  # order Surge, Sway, Heave, Roll, Pitch, Yaw (Capytaine's own)
+    mass_c = np.zeros((6, 6))
     mass_c[:3, :3] = mass * np.eye(3)
-    mass_c[3:, 3:] = inertia_c
-    own = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
+    mass_c[3:, 3:] = _TO_CAPYTAINE @ inertia @ _TO_CAPYTAINE.T
     pick = [own.index(n) for n in names]
+    pair = {"influenced_dof": names, "radiating_dof": names}
+
+    def matrix(values):
+        return xr.DataArray(values, dims=("influenced_dof", "radiating_dof"), coords=pair)
+
+    stiffness_free = np.asarray(body.compute_hydrostatic_stiffness(rho=rho, g=g).sel(pair).values)
     mass_free = mass_c[np.ix_(pick, pick)]
-    stiffness_free = np.asarray(body.compute_hydrostatic_stiffness(rho=rho, g=g))
-    spring_free = np.diag([springs.get(d, 0.0) for d in free])
+    spring_free = np.diag([springs.get(TANK_MODES[i], 0.0) for i in index])
 
     problems = xr.Dataset(coords={"omega": omega, "wave_direction": [-float(heading)], "radiating_dof": names,
                                   "water_depth": [depth], "rho": [rho], "g": [g]})
     data = cpt.BEMSolver().fill_dataset(problems, body, progress_bar=False)
-    data["inertia_matrix"] = (("influenced_dof", "radiating_dof"), mass_free)
-    data["hydrostatic_stiffness"] = (("influenced_dof", "radiating_dof"), stiffness_free)
-    rao_c = cpt.post_pro.rao(data, stiffness=xr.DataArray(spring_free, dims=("influenced_dof", "radiating_dof"),
-                                                          coords={"influenced_dof": names, "radiating_dof": names}))
+    data["inertia_matrix"] = matrix(mass_free)
+    data["hydrostatic_stiffness"] = matrix(stiffness_free)
+    rao_c = cpt.post_pro.rao(data, stiffness=matrix(spring_free))
 
     def squeeze(array, dims):  # in the caller's frequency order; drop the single direction, depth, ρ, g axes
         array = array.isel({d: 0 for d in array.dims if d not in ("omega",) + dims}).sel(omega=omega)
