@@ -20,9 +20,9 @@ import math
 import time
 
 import numpy as np
-import trimesh
 from scipy.optimize import brentq
 
+from fsiwave.bodies.hullforms import box_mesh
 from fsiwave.theory.bem2d import rectangle, section_rao
 from fsiwave.theory.bem3d import hull_rao
 from fsiwave.theory.dispersion import dispersion_omega
@@ -37,9 +37,7 @@ PANEL = 0.04
 
 def box(length, height, width, draft):
     """A box along x (``length``), y up (``height``), z across (``width``) floating at ``draft`` (m)."""
-    mesh = trimesh.creation.box(extents=(length, height, width))
-    mesh.apply_translation((0.0, height / 2 - draft, 0.0))
-    return mesh
+    return box_mesh(length, width, height).apply_translation((0.0, -draft, 0.0))
 
 
 def quasi_2d():

@@ -1,16 +1,16 @@
 """The 3D linear reference (Capytaine, the optional ``[bem]`` extra) against independent references: the
-toolkit's own mesh hydrostatics (closed forms for a box), the long-wave limit of a free hull, and the 2D
-section solver for a long prism in beam seas. Skipped when Capytaine is not installed."""
+closed-form hydrostatic stiffness of a box, the long-wave limit of a free hull, and the caller's frequency
+order (the comparison of a long prism with the 2D section solver is experiments/bem3d_reference.py).
+Skipped when Capytaine is not installed."""
 
 import math
 
 import numpy as np
 import pytest
-import trimesh
 
 pytest.importorskip("capytaine")
 
-from fsiwave.theory.bem2d import rectangle, section_rao  # noqa: E402
+from fsiwave.bodies.hullforms import box_mesh  # noqa: E402
 from fsiwave.theory.bem3d import TANK_MODES, hull_rao  # noqa: E402
 
 RHO, G = 1000.0, 9.81
@@ -18,9 +18,7 @@ RHO, G = 1000.0, 9.81
 
 def _box(length, height, width, draft):
     """A box along x (length), y up (height), z across (width), floating at ``draft``."""
-    box = trimesh.creation.box(extents=(length, height, width))
-    box.apply_translation((0.0, height / 2 - draft, 0.0))
-    return box
+    return box_mesh(length, width, height).apply_translation((0.0, -draft, 0.0))
 
 
 def test_hydrostatic_stiffness_is_the_box_closed_form_in_tank_modes():

@@ -27,7 +27,8 @@ __all__ = ["HullRAO", "hull_rao", "TANK_MODES"]
 
 TANK_MODES = ("surge", "heave", "sway", "roll", "pitch", "yaw")
 """Mode order of every array of :class:`HullRAO` (the body motion columns x, y, z, roll, pitch, yaw)."""
-_CAPYTAINE_NAMES = ("Surge", "Heave", "Sway", "Roll", "Pitch", "Yaw")
+_CAPYTAINE_NAMES = ("Surge", "Heave", "Sway", "Roll", "Pitch", "Yaw")  # of each tank mode
+_CAPYTAINE_ORDER = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")  # Capytaine's own, kept for every array
 _SIGN = np.array([1.0, 1.0, -1.0, 1.0, -1.0, 1.0])  # tank mode = sign × Capytaine mode
 _TO_CAPYTAINE = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # (x, y, z) -> (x, -z, y)
 
@@ -135,8 +136,7 @@ def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("sur
     body = cpt.FloatingBody(mesh=immersed, lid_mesh=immersed.generate_lid(z=-0.01 * panel_size),
                             dofs=cpt.rigid_body_dofs(rotation_center=g_c), center_of_mass=g_c, mass=mass)
     free = tuple(d for d in TANK_MODES if d in dofs)
-    own = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")  # Capytaine's order, kept for every array below
-    names = [n for n in own if TANK_MODES[_CAPYTAINE_NAMES.index(n)] in free]
+    names = [n for n in _CAPYTAINE_ORDER if TANK_MODES[_CAPYTAINE_NAMES.index(n)] in free]
     body = body.with_only_dofs(names)
 
     index = [_CAPYTAINE_NAMES.index(n) for n in names]  # tank mode of each Capytaine mode
@@ -144,7 +144,7 @@ def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("sur
     mass_c = np.zeros((6, 6))
     mass_c[:3, :3] = mass * np.eye(3)
     mass_c[3:, 3:] = _TO_CAPYTAINE @ inertia @ _TO_CAPYTAINE.T
-    pick = [own.index(n) for n in names]
+    pick = [_CAPYTAINE_ORDER.index(n) for n in names]
     pair = {"influenced_dof": names, "radiating_dof": names}
 
     def matrix(values):
