@@ -13,7 +13,8 @@ amplitude at mid-depth and near the surface against the pedal theory, wall time 
 Usage: ``python pedal_accuracy.py --only 0.1 --h-factor 2.0`` runs (and caches) one depth and smoothing
 length, ``--steep`` the steep case; without them every case is run (or read from the cache of
 ``pedal_common.run_case``) and experiments/results/pedal_accuracy.{csv,md} are written (``--no-steep``
-leaves the steep case out). ``--lattice fixed`` runs the bed on the fixed lattice (``wave.bed_lattice``)
+leaves the steep case out). ``--ten-per-height [--only R]`` runs the acceptance cases at ten particles per
+wave height (``TEN_PER_HEIGHT``) and, without ``--only``, writes pedal_accuracy_ten_per_height.{csv,md}. ``--lattice fixed`` runs the bed on the fixed lattice (``wave.bed_lattice``)
 and writes pedal_accuracy_fixed.{csv,md}; ``--lattice material`` (the table before that option existed)
 is the default.
 """
@@ -39,8 +40,14 @@ HEADER = ["h_factor", "h_over_lambda", "h_over_dx", "dx_m", "H_over_dx", "partic
 
 STEEP_CASES = ((2.0, 0.10, 24, 0.042, 3.0, 2.0), (2.0, 0.15, 36, 0.042, 3.0, 2.0))
 """(h_factor, h/λ, h/dx, 2a/λ, periods, fit periods) of the runs at ten particles per wave height (H/dx = 10.1,
-ka = 0.13, 6 720 and 9 600 particles, so only 3 periods: what the shared machine allowed). At h/λ = 0.05 the
-same H/dx would need H/h = 0.84 (a wave at its breaking limit, far outside linear theory) or h/dx ≈ 100."""
+ka = 0.13, 6 720 and 9 600 particles, so only 3 periods: what the shared machine allowed)."""
+TEN_PER_HEIGHT = {0.05: (2.0, 0.05, 50, 0.01, 4.0, 3.0), 0.10: (2.0, 0.10, 24, 0.042, 12.0, 10.0),
+                  0.15: (2.0, 0.15, 36, 0.042, 12.0, 10.0)}
+"""The acceptance runs at ten particles per wave height on the fixed bed lattice (``--ten-per-height``): at
+h/λ = 0.05 the small steepness 2a/λ = 0.01 itself at h/dx = 50 (λ/dx = 1000, about 51 000 particles, 4
+periods); at 0.1 and 0.15 the steep cases over 12 periods, fitted over the last 10, so that the
+two-frequency split separates the forced wave from the free wave the linear start launches (their beat
+period is 7–40 wave periods)."""
 
 
 def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT, lattice="material"):
@@ -127,5 +134,19 @@ if __name__ == "__main__":
     if "--steep" in sys.argv:
         for spec in STEEP_CASES:
             print(case(*spec, lattice=lattice), flush=True)
+        sys.exit(0)
+    if "--ten-per-height" in sys.argv:
+        # computes the cases of --only (default all) and writes the table of those already computed
+        rows = []
+        for ratio, spec in TEN_PER_HEIGHT.items():
+            if only is None or ratio in only:
+                rows.append(case(*spec, lattice="fixed"))
+                print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in rows[-1]), flush=True)
+        if only is None:
+            write_csv("pedal_accuracy_ten_per_height", HEADER, rows)
+            (RESULTS / "pedal_accuracy_ten_per_height.md").write_text(
+                "# Pedal tank at ten particles per wave height (fixed bed lattice, h_sml = 2 dx, α = 0.01)\n\n"
+                + "; ".join(f"h/λ = {c[1]:g}: 2a/λ = {c[3]:g}, {c[4]:g} periods, fit over the last {c[5]:g}"
+                            for c in TEN_PER_HEIGHT.values()) + ".\n\n" + markdown(rows))
         sys.exit(0)
     main(only, factors, lattice)
