@@ -7,7 +7,8 @@ F = (-C33 + ω² A33) ξ - B33 dξ/dt with A33, B33 from fsiwave.theory.bem2d in
 Writes experiments/results/body_radiation.json (``_a<alpha>_dx<DX>_h<H>[_free-slip]`` for other settings).
 Usage: python experiments/body_radiation.py [omega [alpha]] [--dx DX] [--h-factor H] [--slip free-slip]
 [--periods N] [--tank-length L] [--rao-box] [--pitch THETA] (N periods, default 3; tank L m, default 3;
-names get ``_T<N>``, ``_L<L>``); ``--rao-box`` forces the box of ``rao_box_sweep.py`` instead (0.3 m x 0.16 m, draft 0.08 m, G 0.05 m above the keel, water 0.3 m deep; names get ``_raobox_w<omega>``). ``--pitch THETA``
+names get ``_T<N>``, ``_L<L>``); ``--rao-box`` forces the box of ``rao_box_sweep.py`` instead (0.3 m x
+0.16 m, draft 0.08 m, G 0.05 m above the keel, water 0.3 m deep; names get ``_raobox_w<omega>``). ``--pitch THETA``
 forces pitch about G instead, amplitude THETA (rad; names get ``_pitch<THETA>``): the fluid moment about G,
 M = (-C55 + ω² A55) θ - B55 dθ/dt, with C55 = ρ g (I_wp + V (y_B - y_G)) (gravity acts at G), against
 bem2d's A55 and B55.
@@ -52,12 +53,11 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
                                          h_factor=h_factor, slip=slip)
     period = 2 * math.pi / omega
     start = time.time()
-    body_recorded = run(particles, params, body, periods * period, every=2)
-    t, solver = body_recorded[0], body_recorded[3]
+    t, _, force, solver = run(particles, params, body, periods * period, every=2)
     wall = time.time() - start
     window = t >= period
     if pitch is None:
-        load = body_recorded[2][window, 1] - mass * G
+        load = force[window, 1] - mass * G
     else:
         load = body.recorder.arrays()["fluid_moment"][window, 1]
     basis = np.column_stack([np.sin(omega * t[window]), np.cos(omega * t[window]), np.ones(window.sum())])
@@ -67,7 +67,8 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
     sph_added = (coef[0] / amplitude + stiffness) / omega ** 2
     sph_damping = -coef[1] / (omega * amplitude)
     tag = "33" if pitch is None else "55"
-    result = {"omega": omega, "alpha": alpha, "dx": dx, "periods": periods, "tank_length": length, "h_factor": params.h_factor, "slip": slip, "mode": dof,
+    result = {"omega": omega, "alpha": alpha, "dx": dx, "periods": periods, "tank_length": length,
+              "h_factor": params.h_factor, "slip": slip, "mode": dof,
               "amplitude": amplitude, f"bem_A{tag}": added, f"bem_B{tag}": damping, f"C{tag}": stiffness,
               f"sph_A{tag}": float(sph_added), f"sph_B{tag}": float(sph_damping), "fit_sin": float(coef[0]),
               "fit_cos": float(coef[1]), "expected_sin": expected_sin, "expected_cos": expected_cos,
