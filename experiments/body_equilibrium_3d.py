@@ -19,11 +19,16 @@ The summary also gives the heave beside the water's own mean level (``level_rela
 the fluid's rest lattice settles at h = 2 dx.
 Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]
 [--compact]``; ``... analyse NAME`` adds the level-relative heave to results/NAME.json from its run file.
+``... decay [dx [threads [duration]]]``: the heave decay check instead: the box, heave free only, released
+20 % of its draft too deep in a 1.6 × 1.2 m basin 0.3 m deep with walls across (``DECAY_TANK``), 2 s; the
+period between alternate zero crossings before the side walls' reflection returns, against the linear
+natural period 0.825 s (Capytaine's added mass; ``NATURAL_PERIOD``).
 """
 
 from __future__ import annotations
 
 import json
+import math
 import pathlib
 import sys
 import time
@@ -47,7 +52,7 @@ dim = 3
 depth = {depth}
 length = {length}
 width = {width}
-sides = "periodic"
+sides = "{sides}"
 [wave]
 wavelength = {length}
 amplitude = 0.0
@@ -64,13 +69,25 @@ mesh = "{mesh}"
 draft = 0.1
 x = {x}
 cog = [0.0, 0.05, 0.0]
-dofs = ["heave", "roll", "pitch"]
+dofs = {dofs}
 release = {release}
+heave_offset = {heave_offset}
 sampling = "{sampling}"
 [output]
 probes_x = [{probe_a}, {probe_b}]
 fit_periods = 1.0
 """
+
+
+DECAY_TANK = (1.6, 1.2, 0.3)
+"""(length, width, depth) m of the heave decay basin: the box's faces a whole number of 20 mm spacings from
+the edges, 0.5 m of water beside each side (the side walls' reflection is back at the box after about
+1.5 s, twice the natural period), 0.64 m beyond each end (periodic along x: the image box's wave after 2.5 s)."""
+DECAY_OFFSET = -0.02
+"""Released 20 % of the draft too deep (m)."""
+NATURAL_PERIOD = 0.8249
+"""The box's undamped heave natural period in open water, T = 2π √((m + A33(ω))/C33), A33 from Capytaine
+(experiments/bem3d_reference.py, results/bem3d_box.csv), s."""
 
 
 def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
@@ -89,17 +106,24 @@ def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
     return aligned(0.32, 0.34), aligned(0.2, 0.15), 0.3
 
 
-def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice", compact: bool = False):
+def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", compact=False, decay=False):
+    """The scene of the run: the equilibrium tank, or (``decay``) the heave decay basin."""
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
-    length, width, depth = tank_size(dx, sampling, compact)
-    scene = build_scene(load_config(text=SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads,
-                                                      release=release, shifting=shifting, sampling=sampling,
-                                                      length=round(length, 9), width=round(width, 9), depth=depth,
-                                                      probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
-                                                      x=round(length / 2, 9))))
+    length, width, depth = DECAY_TANK if decay else tank_size(dx, sampling, compact)
+    return SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads, release=release,
+                        shifting=shifting, sampling=sampling, length=round(length, 9), width=round(width, 9),
+                        depth=depth, probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
+                        x=round(length / 2, 9), sides="walls" if decay else "periodic",
+                        dofs='["heave"]' if decay else '["heave", "roll", "pitch"]',
+                        heave_offset=DECAY_OFFSET if decay else 0.0), (length, width, depth)
+
+
+def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
+         sampling: str = "lattice", compact: bool = False):
+    text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, compact)
+    scene = build_scene(load_config(text=text))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     name += "_lattice" if sampling == "lattice" else ""
@@ -138,6 +162,50 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     print({k: v for k, v in summary.items() if k != "heave_series"})
 
 
+def decay(dx: float = 0.02, threads: int = 1, duration: float = 2.0):
+    """Release the box 20 % of its draft too deep in the heave decay basin and compare the period of its
+    first oscillations with the linear natural period; writes results/body_heave_decay_3d[_dx<DX>].json."""
+    from fsiwave.theory.dispersion import dispersion_k, group_speed
+
+    probe = load_config(text=scene_text(1.0, dx, threads, decay=True)[0])
+    wave_period = 2 * math.pi / math.sqrt(9.81 * 2 * math.pi / probe.wave.wavelength)
+    text, (length, width, depth) = scene_text(duration / wave_period, dx, threads, decay=True)
+    scene = build_scene(load_config(text=text))
+    body = scene.driven[-1]
+    start = time.perf_counter()
+    name = "body_heave_decay_3d" + ("" if dx == 0.02 else f"_dx{dx:g}")
+    result = Simulation(scene, out_path=RESULTS / f"{name}.h5", progress=False).run()
+    wall = time.perf_counter() - start
+    data = body.recorder.arrays()
+    t = data["time"]
+    # the hull carved 20 mm deep took that much more water out than it displaces at rest: the level, and
+    # the box's equilibrium with it, end lower by the extra volume over the free surface
+    waterplane = 0.32 * 0.2
+    level_drop = waterplane * abs(DECAY_OFFSET) / (length * width - waterplane)
+    heave = data["motion"][:, 1] - (body.hydrostatics.cog_position[1] - level_drop)
+    sign = np.sign(heave)
+    k = np.flatnonzero(sign[1:] * sign[:-1] < 0)
+    crossings = t[k] - heave[k] * (t[k + 1] - t[k]) / (heave[k + 1] - heave[k])
+    extrema = [float(heave[i]) for i in range(1, len(heave) - 1)
+               if abs(heave[i]) >= abs(heave[i - 1]) and abs(heave[i]) > abs(heave[i + 1]) and abs(heave[i]) > 1e-4
+               and np.sign(heave[i - 1]) == np.sign(heave[i + 1])]
+    omega_n = 2 * math.pi / NATURAL_PERIOD
+    reflection_back = (width - 0.2) / float(group_speed(dispersion_k(omega_n, depth), depth))  # to a wall and back
+    periods = [float(crossings[i + 2] - crossings[i]) for i in range(len(crossings) - 2)]
+    clean = [p for i, p in enumerate(periods) if crossings[i + 2] < reflection_back]
+    summary = {"dx": dx, "threads": threads, "tank": [length, width, depth], "offset_m": DECAY_OFFSET,
+               "particles": result.particles, "steps": result.steps, "wall_seconds": wall,
+               "level_drop_m": level_drop, "crossings_s": [float(c) for c in crossings],
+               "periods_from_crossings_s": periods, "reflection_back_s": reflection_back,
+               "period_before_reflection_s": float(np.mean(clean)) if clean else float("nan"),
+               "natural_period_linear_s": NATURAL_PERIOD,
+               "period_error": float(np.mean(clean)) / NATURAL_PERIOD - 1 if clean else float("nan"),
+               "extrema_m": extrema,
+               "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]}
+    (RESULTS / f"{name}.json").write_text(json.dumps(summary, indent=1))
+    print({k: v for k, v in summary.items() if k != "heave_series"})
+
+
 def level_relative(path, release: float = 0.0, window: float = 2.0) -> dict:
     """The box's heave beside the water's own mean level, from run file ``path``: the mean level (m, the
     average surface elevation at the stations clear of the hull, ``/diagnostics/mean_level``) drifts as the
@@ -170,6 +238,9 @@ if __name__ == "__main__":
         summary.update(level_relative(RESULTS / f"{args[1]}.h5", summary.get("release", 0.0)))
         path.write_text(json.dumps(summary, indent=1))
         print({k: v for k, v in summary.items() if k != "heave_series"})
+        sys.exit()
+    if args[:1] == ["decay"]:  # decay [dx [threads [duration]]]
+        decay(*(float(a) if i != 1 else int(a) for i, a in enumerate(args[1:])))
         sys.exit()
     compact = "--compact" in args
     if compact:

@@ -3,6 +3,7 @@ one reduced SPH RAO point against the 2D linear potential-flow reference, and th
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from pathlib import Path
@@ -107,6 +108,23 @@ def test_attached_body_carves_exactly_its_cells_and_keeps_the_wavemaker_indices(
     assert np.all(scene.particles.group[body.indices] == len(scene.driven) - 1)
     assert body.mass == pytest.approx(1000.0 * 0.3 * 0.08, rel=1e-6)
     assert scene.params.domain_max[1] >= float(np.max(scene.particles.pos[body.indices, 1]))
+
+
+def test_heave_offset_lowers_the_hull_and_the_carving_with_it():
+    """Released one spacing (20 mm) deep, the hull's particles sit 20 mm lower than at equilibrium and one
+    more row of 15 fluid cells is carved under the waterline; the body still knows its equilibrium."""
+    config = load_config(text=PEDAL)
+    level = build_scene(config)
+    deep = build_scene(config.replace(body=dataclasses.replace(config.body, heave_offset=-0.02)))
+    body_level, body_deep = level.driven[-1], deep.driven[-1]
+    np.testing.assert_allclose(deep.particles.pos[body_deep.indices, 1] - level.particles.pos[body_level.indices, 1],
+                               -0.02, atol=1e-12)
+    assert level.n_fluid - deep.n_fluid == round(0.3 / 0.02)
+    assert body_deep.hydrostatics.cog_position[1] == pytest.approx(body_level.hydrostatics.cog_position[1])
+    with pytest.raises(ConfigError, match=r"^body\.heave_offset: the offset hull reaches"):
+        build_scene(config.replace(body=dataclasses.replace(config.body, heave_offset=-0.25)))
+    with pytest.raises(ConfigError, match=r"^body\.heave_offset: must be smaller than tank\.depth"):
+        load_config(text=PEDAL, overrides=["body.heave_offset=-0.5"])
 
 
 def test_attach_body_bad_input_names_the_body_key():

@@ -167,6 +167,8 @@ class BodyConfig:
     spring: dict = _key({}, "linear spring stiffness per dof (N/m or N·m/rad), e.g. {surge = 50.0}", kind=float)
     release: float = _key(0.0, "time (s) the body is held at its initial pose before it moves freely "
                           "(the fluid settles around it first)")
+    heave_offset: float = _key(0.0, "start the body this far above (negative: below) its equilibrium (m), "
+                               "e.g. for a heave decay test; the fluid is carved around the offset hull")
     slip: str = _key("tank", "wall condition on the hull: tank (the tank walls' own: no-slip in a pedal tank, "
                      "free-slip in a paddle tank), no-slip or free-slip", choices=("tank", "no-slip", "free-slip"))
     sampling: str = _key("lattice", "3D hull particles: lattice (Cartesian nodes of spacing dx inside the hull, "
@@ -489,6 +491,8 @@ def validate(config: Config) -> Config:
     if body.mesh:
         _need(body.draft > 0, "body.draft", "must be > 0 when a body mesh is given")
         _need(0.0 <= body.x <= tank.length, "body.x", f"body at x = {body.x:g} m is outside the tank [0, {tank.length:g}]")
+        _need(abs(body.heave_offset) < tank.depth, "body.heave_offset",
+              f"must be smaller than tank.depth = {tank.depth:g} m in size, got {body.heave_offset:g}")
 
     sweep = config.sweep
     for i, value in enumerate(sweep.periods):
