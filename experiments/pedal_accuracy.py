@@ -48,6 +48,9 @@ h/λ = 0.05 the small steepness 2a/λ = 0.01 itself at h/dx = 50 (λ/dx = 1000, 
 periods); at 0.1 and 0.15 the steep cases over 12 periods, fitted over the last 10, so that the
 two-frequency split separates the forced wave from the free wave the linear start launches (their beat
 period is 7–40 wave periods)."""
+SMALL_WAVE_CONTROL = (2.0, 0.15, 36, 0.01, 12.0, 10.0)
+"""The h/λ = 0.15 case at the same 36 particles over the depth with a small wave (2a/λ = 0.01, H/dx = 2.4), over
+the same 12 periods: how much of the steep case's error is the resolution and how much the steepness."""
 
 
 def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT, lattice="material"):
@@ -143,10 +146,13 @@ if __name__ == "__main__":
                 rows.append(case(*spec, lattice="fixed"))
                 print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in rows[-1]), flush=True)
         if only is None:
+            rows.append(case(*SMALL_WAVE_CONTROL, lattice="fixed"))
             write_csv("pedal_accuracy_ten_per_height", HEADER, rows)
             (RESULTS / "pedal_accuracy_ten_per_height.md").write_text(
                 "# Pedal tank at ten particles per wave height (fixed bed lattice, h_sml = 2 dx, α = 0.01)\n\n"
                 + "; ".join(f"h/λ = {c[1]:g}: 2a/λ = {c[3]:g}, {c[4]:g} periods, fit over the last {c[5]:g}"
-                            for c in TEN_PER_HEIGHT.values()) + ".\n\n" + markdown(rows))
+                            for c in TEN_PER_HEIGHT.values())
+                + "; last row: the small-wave control at h/λ = 0.15 (2a/λ = 0.01, 12 periods, fit over the last 10)"
+                + ".\n\n" + markdown(rows))
         sys.exit(0)
     main(only, factors, lattice)
