@@ -11,7 +11,8 @@ names get ``_T<N>``, ``_L<L>``); ``--rao-box`` forces the box of ``rao_box_sweep
 0.16 m, draft 0.08 m, G 0.05 m above the keel, water 0.3 m deep; names get ``_raobox_w<omega>``). ``--pitch THETA``
 forces pitch about G instead, amplitude THETA (rad; names get ``_pitch<THETA>``): the fluid moment about G,
 M = (-C55 + ω² A55) θ - B55 dθ/dt, with C55 = ρ g (I_wp + V (y_B - y_G)) (gravity acts at G), against
-bem2d's A55 and B55.
+bem2d's A55 and B55. ``--bilge-radius R`` rounds the two bilges to radius R (m; names get ``_r<R>``), the
+reference being the same rounded section.
 """
 
 import json
@@ -28,6 +29,7 @@ from body_tank import G, RHO0, box_polygon, float_option, options, run, slip_opt
 OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_radiation.json"
 BEAM, HEIGHT, DRAFT, DEPTH, AMPLITUDE = 0.32, 0.2, 0.1, 0.4, 0.005
 COG_ABOVE_KEEL = None  # None: half the height
+BILGE_RADIUS = 0.0  # m; > 0 rounds the two bilges (``--bilge-radius``)
 
 
 def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-slip", out=OUT, pitch=None,
@@ -37,18 +39,23 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
     first (ramp) period of ``periods`` (at least 3) and return the SPH and bem2d added mass and damping of
     that mode."""
     from fsiwave.bodies import ForcedOscillation
-    from fsiwave.theory.bem2d import rectangle, section_rao
+    from fsiwave.bodies.hullforms import rounded_box_outline
+    from fsiwave.theory.bem2d import hydrostatics, section_rao
 
     cog_above_keel = HEIGHT / 2 if COG_ABOVE_KEEL is None else COG_ABOVE_KEEL
-    mass = RHO0 * BEAM * DRAFT
+    outline = (rounded_box_outline(BEAM, HEIGHT, BILGE_RADIUS, arc_points=16) if BILGE_RADIUS > 0
+               else box_polygon(BEAM, HEIGHT))
+    section = outline - np.array([0.0, DRAFT])  # tank axes, still water at y = 0
     y_g = cog_above_keel - DRAFT  # G relative to the still water line (m)
-    r = section_rao(rectangle(BEAM, DRAFT), omega, DEPTH, mass, (0.0, y_g), mass * (BEAM ** 2 + HEIGHT ** 2) / 12)
+    statics = hydrostatics(section, (0.0, y_g), rho=RHO0, g=G)
+    mass = RHO0 * statics["area"]
+    r = section_rao(section, omega, DEPTH, mass, (0.0, y_g), mass * (BEAM ** 2 + HEIGHT ** 2) / 12)
     mode, dof, amplitude = (1, "heave", AMPLITUDE) if pitch is None else (2, "pitch", float(pitch))
     added, damping = float(r.added_mass[mode, mode]), float(r.damping[mode, mode])
-    # fluid stiffness: heave ρ g B; pitch ρ g (B³/12 + V (y_B − y_G)), the buoyancy's moment about G
-    stiffness = RHO0 * G * BEAM if pitch is None else RHO0 * G * (BEAM ** 3 / 12 + BEAM * DRAFT * (-DRAFT / 2 - y_g))
+    # fluid stiffness: heave ρ g B; pitch ρ g (I_wp + V (y_B − y_G)), the buoyancy's moment about G
+    stiffness = float(statics["stiffness"][mode, mode])
     motion = ForcedOscillation(dof, amplitude, omega, ramp_periods=1.0)
-    particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=dx, length=length, depth=DEPTH, draft=DRAFT,
+    particles, params, body = still_tank(outline, dx=dx, length=length, depth=DEPTH, draft=DRAFT,
                                          cog=(0.0, cog_above_keel), dofs=(dof,), alpha=alpha, prescribed=motion,
                                          h_factor=h_factor, slip=slip)
     period = 2 * math.pi / omega
@@ -89,11 +96,12 @@ if __name__ == "__main__":
     pitch_amplitude, pitch_suffix, argv = float_option(argv, "--pitch", "pitch", None)
     periods, periods_suffix, argv = float_option(argv, "--periods", "T", 3.0)
     length, length_suffix, argv = float_option(argv, "--tank-length", "L", 3.0)
+    BILGE_RADIUS, bilge_suffix, argv = float_option(argv, "--bilge-radius", "r", 0.0)
     if "--rao-box" in argv:
         argv.remove("--rao-box")
         BEAM, HEIGHT, DRAFT, DEPTH, COG_ABOVE_KEEL = 0.3, 0.16, 0.08, 0.3, 0.05
         suffix += f"_raobox_w{float(argv[0]) if argv else 6.7:g}"
-    suffix += pitch_suffix + periods_suffix + length_suffix
+    suffix += pitch_suffix + periods_suffix + length_suffix + bilge_suffix
     values = [float(a) for a in argv[:2]]
     if suffix and len(values) > 1:
         suffix = f"_a{values[1]:g}" + suffix
