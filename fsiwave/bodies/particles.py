@@ -6,9 +6,10 @@ between the outermost body particles and fluid particles placed dx/2 outside
 it (the Adami-type wall convention; the displaced volume seen by the fluid is
 then the geometric one).  Three layers reach 3 dx into the body, covering the
 Wendland C2 support 2h = 2.6 dx at h = 1.3 dx.  In 2D the layers are the
-polygon offset inward (mitred) and sampled at spacing close to dx including
-its corners, which reproduces the Cartesian lattice for a rectangle whose
-sides are multiples of dx.  In 3D the surface is sampled by a deterministic
+polygon offset inward (mitred) and sampled by arc length at spacing close to
+dx between its corners (vertices that turn by more than 20°, always sampled),
+which reproduces the Cartesian lattice for a rectangle whose sides are
+multiples of dx and samples a finely faceted curve at dx, not at every facet.  In 3D the surface is sampled by a deterministic
 dart-throwing thinning of dense random samples (spacing about dx) and each
 layer is that sample moved inward along the face normal, keeping only points
 inside the hull and at least (k + 1/2 - 0.3) dx from the surface.
@@ -97,24 +98,56 @@ def _clean_polygon(poly: np.ndarray, min_edge: float) -> np.ndarray:
     return np.asarray(out)
 
 
+CORNER_DEGREES = 20.0
+"""A polygon vertex where the outline turns by more than this (deg) is a corner: always sampled."""
+
+
 def _sample_closed_polyline(poly: np.ndarray, dx: float):
-    """Points at spacing close to dx along every edge, vertices included; per point the two half-segments."""
-    points, half_prev, half_next, edge_of_prev, edge_of_next = [], [], [], [], []
+    """Points at spacing close to dx along the outline, by arc length between corners (vertices turning by
+    more than ``CORNER_DEGREES``, always included), so that a finely faceted curve is sampled at dx and not at
+    every facet; per point the two half-spacings, the edges they lie on and whether the point is a corner."""
     n = len(poly)
-    for e in range(n):
-        a, b = poly[e], poly[(e + 1) % n]
-        length = float(np.linalg.norm(b - a))
-        m = max(1, int(round(length / dx)))
+    edges = np.roll(poly, -1, axis=0) - poly
+    lengths = np.linalg.norm(edges, axis=1)
+    direction = edges / np.maximum(lengths, 1e-300)[:, None]
+    cos_turn = np.einsum("ij,ij->i", np.roll(direction, 1, axis=0), direction)
+    corners = np.flatnonzero(cos_turn < np.cos(np.radians(CORNER_DEGREES)))  # vertex i: edges i-1 and i
+    if len(corners) == 0:  # a smooth closed curve
+        corners = np.array([0])
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])  # arc length at vertex i
+    total = arc[-1]
+    points, half, edge, corner, where = [], [], [], [], []
+    for c, first in enumerate(corners):
+        last = corners[(c + 1) % len(corners)]
+        run_edges = np.arange(first, last if last > first else last + n) % n
+        run = float(np.sum(lengths[run_edges]))  # the edges' own lengths (0 for a collapsed edge)
+        m = max(1, int(round(run / dx)))
         for j in range(m):
-            points.append(a + (b - a) * (j / m))
-            half_next.append(0.5 * length / m)
-            edge_of_next.append(e)
-    points = np.asarray(points)
-    half_next = np.asarray(half_next)
-    edge_of_next = np.asarray(edge_of_next)
-    half_prev = np.roll(half_next, 1)
-    edge_of_prev = np.roll(edge_of_next, 1)
-    return points, half_prev, half_next, edge_of_prev, edge_of_next
+            s = (arc[first] + run * j / m) % total
+            e = min(int(np.searchsorted(arc, s, side="right")) - 1, n - 1)
+            points.append(poly[e] + edges[e] * ((s - arc[e]) / max(lengths[e], 1e-300)))
+            half.append(0.5 * run / m)
+            edge.append(e)
+            corner.append(j == 0)
+            where.append(s)
+    points, half_next, edge_of_next = np.asarray(points), np.asarray(half), np.asarray(edge)
+    at_corner = np.asarray(corner)
+    # a corner point's first half lies on the previous run (its last edge), the others' on their own edge
+    half_prev = np.where(at_corner, np.roll(half_next, 1), half_next)
+    edge_of_prev = np.where(at_corner, (edge_of_next - 1) % n, edge_of_next)
+    return points, half_prev, half_next, edge_of_prev, edge_of_next, at_corner, np.asarray(where), arc
+
+
+def _edge_overlaps(where, half_prev, half_next, arc):
+    """(n_points, n_edges) length of each point's stretch [s - half_prev, s + half_next] of the closed
+    outline (arc length s, vertex arc lengths ``arc``) that lies on each edge; the stretches tile the outline."""
+    total = arc[-1]
+    lo, hi = (where - half_prev)[:, None], (where + half_next)[:, None]
+    overlap = np.zeros((len(where), len(arc) - 1))
+    for shift in (-total, 0.0, total):  # stretches that wrap past the start
+        a, b = arc[None, :-1] + shift, arc[None, 1:] + shift
+        overlap += np.clip(np.minimum(hi, b) - np.maximum(lo, a), 0.0, None)
+    return overlap
 
 
 def _point_in_polygon(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
@@ -157,13 +190,13 @@ def sample_polygon(polygon: np.ndarray, dx: float, n_layers: int = 3) -> BodyPar
     for k in range(n_layers):
         depth = (k + 0.5) * dx
         layer_poly = _offset_polygon(poly, depth)
-        pts, h_prev, h_next, e_prev, e_next = _sample_closed_polyline(layer_poly, dx)
+        pts, h_prev, h_next, e_prev, e_next, at_vertex, where, arc = _sample_closed_polyline(layer_poly, dx)
         layer_lengths = np.linalg.norm(np.roll(layer_poly, -1, axis=0) - layer_poly, axis=1)
         # half-segments scaled to the hull-surface length of the edge they came from
         scale = lengths / np.maximum(layer_lengths, 1e-300)
         reversed_edges = np.einsum("ij,ij->i", np.roll(layer_poly, -1, axis=0) - layer_poly, edges) <= 0
         scale[reversed_edges] = 0.0  # an edge that collapsed under the offset represents no surface
-        vec = (h_prev * scale[e_prev])[:, None] * outward[e_prev] + (h_next * scale[e_next])[:, None] * outward[e_next]
+        vec = (_edge_overlaps(where, h_prev, h_next, arc) * scale[None, :]) @ outward
         normal = vec / np.maximum(np.linalg.norm(vec, axis=1), 1e-300)[:, None]
         fallback = np.linalg.norm(vec, axis=1) == 0
         normal[fallback] = outward[e_next[fallback]]
@@ -177,8 +210,6 @@ def sample_polygon(polygon: np.ndarray, dx: float, n_layers: int = 3) -> BodyPar
             # a particle on a straight edge represents the surface point straight out along the edge normal;
             # a particle at a mitred corner represents the hull vertex itself
             offset = depth * outward[e_next]
-            at_vertex = np.zeros(len(pts), dtype=bool)
-            at_vertex[np.flatnonzero(np.r_[True, e_next[1:] != e_next[:-1]])] = True
             offset[at_vertex] = poly[e_next[at_vertex]] - pts[at_vertex]
             all_vec.append(vec[keep])
             all_off.append(offset[keep])
