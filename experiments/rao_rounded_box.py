@@ -9,7 +9,7 @@ reference of the same rounded section. Potential flow has no separation, so if t
 (docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
-Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04]``.
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best]``.
 """
 
 from __future__ import annotations
@@ -20,6 +20,10 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
+BEST = ["--set", "sph.alpha=0.002", "--set", "tank.length=4.0", "--set", "sweep.steepness=0.0075",
+        "--set", "sweep.wavelengths=[0.9, 1.05, 1.2]"]
+"""``--best``: the sharp box's best setting (docs/rao.md: α 0.002, pedal tank of at least 4 m, ka 0.024, fixed
+bed lattice) at λ/L = 3, 3.5, 4 (names end ``_best``)."""
 
 
 def main():
@@ -30,7 +34,8 @@ def main():
 
     os.chdir(HERE)
     radius = float(sys.argv[sys.argv.index("--radius") + 1]) if "--radius" in sys.argv else 0.04
-    tag = f"rao_rounded_box_r{round(1e3 * radius)}"
+    best = "--best" in sys.argv
+    tag = f"rao_rounded_box_r{round(1e3 * radius)}" + ("_best" if best else "")
     hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
     if not hull.exists():
         hull.parent.mkdir(parents=True, exist_ok=True)
@@ -38,7 +43,8 @@ def main():
     out = RESULTS / tag
     code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
-                "--set", 'body.slip="free-slip"', "--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
+                "--set", 'body.slip="free-slip"']
+               + (BEST if best else ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"]))
     if code != 0:
         raise SystemExit(code)
     with open(out / "rao.csv") as fh:

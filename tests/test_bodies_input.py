@@ -145,6 +145,24 @@ def test_box_particles_2d_form_the_lattice_and_close_the_surface():
     assert force[1] == pytest.approx(1000.0 * 9.81 * area, rel=1e-9)
 
 
+@pytest.mark.parametrize("arc_points", [4, 16, 64])
+def test_finely_faceted_2d_curve_is_sampled_at_the_spacing_not_at_every_facet(arc_points):
+    """A box with rounded bilges (radius 2 dx) drawn with 4 … 64 points per quarter circle: its outermost
+    layer holds one particle per dx of the layer's own perimeter (not one per facet), the whole body about
+    one particle per dx² of the ring it fills, and the surface vectors close."""
+    from fsiwave.bodies.hullforms import rounded_box_outline
+
+    dx, radius = 0.02, 0.04
+    outline = rounded_box_outline(0.3, 0.16, radius, arc_points=arc_points)
+    bp = sample_polygon(outline, dx, n_layers=3)
+    depth = 0.5 * dx  # layer 0: the outline moved in by dx/2; its bilge arcs have radius r - dx/2
+    perimeter = 2 * (0.3 - 2 * depth) + 2 * (0.16 - 2 * depth) - 2 * (2 - np.pi / 2) * (radius - depth)
+    assert abs(np.count_nonzero(bp.layer == 0) - perimeter / dx) <= 2
+    ring = 0.3 * 0.16 - 2 * (1 - np.pi / 4) * radius ** 2 - (0.3 - 6 * dx) * (0.16 - 6 * dx)
+    assert bp.n * dx ** 2 == pytest.approx(ring, rel=0.06)
+    np.testing.assert_allclose(bp.surface_vector.sum(axis=0), 0.0, atol=1e-12)
+
+
 def test_mesh_particles_3d_cover_the_surface_and_stay_inside():
     mesh = box_mesh(0.3, 0.2, 0.12)
     dx = 0.02
