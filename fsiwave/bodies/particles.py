@@ -9,10 +9,11 @@ Wendland C2 support 2h = 2.6 dx at h = 1.3 dx.  In 2D the layers are the
 polygon offset inward (mitred) and sampled by arc length at spacing close to
 dx between its corners (vertices that turn by more than 20°, always sampled),
 which reproduces the Cartesian lattice for a rectangle whose sides are
-multiples of dx and samples a finely faceted curve at dx, not at every facet.  In 3D the surface is sampled by a deterministic
-dart-throwing thinning of dense random samples (spacing about dx) and each
-layer is that sample moved inward along the face normal, keeping only points
-inside the hull and at least (k + 1/2 - 0.3) dx from the surface.
+multiples of dx and samples a finely faceted curve at dx, not at every facet.
+In 3D the surface is sampled by a deterministic dart-throwing thinning of
+dense random samples (spacing about dx) and each layer is that sample moved
+inward along the face normal, keeping only points inside the hull and at
+least (k + 1/2 - 0.3) dx from the surface.
 
 Each particle carries: its outward unit ``normal`` (of the nearest surface
 element), and, for layer 0 only, ``surface_vector`` = (area or length of the
@@ -105,7 +106,8 @@ CORNER_DEGREES = 20.0
 def _sample_closed_polyline(poly: np.ndarray, dx: float):
     """Points at spacing close to dx along the outline, by arc length between corners (vertices turning by
     more than ``CORNER_DEGREES``, always included), so that a finely faceted curve is sampled at dx and not at
-    every facet; per point the two half-spacings, the edges they lie on and whether the point is a corner."""
+    every facet: (points, half-spacing before and after each point, the edge each point lies on, whether it is a
+    corner, its arc length, the arc length at each vertex)."""
     n = len(poly)
     edges = np.roll(poly, -1, axis=0) - poly
     lengths = np.linalg.norm(edges, axis=1)
@@ -132,10 +134,9 @@ def _sample_closed_polyline(poly: np.ndarray, dx: float):
             where.append(s)
     points, half_next, edge_of_next = np.asarray(points), np.asarray(half), np.asarray(edge)
     at_corner = np.asarray(corner)
-    # a corner point's first half lies on the previous run (its last edge), the others' on their own edge
+    # a corner point's first half-spacing is the previous run's
     half_prev = np.where(at_corner, np.roll(half_next, 1), half_next)
-    edge_of_prev = np.where(at_corner, (edge_of_next - 1) % n, edge_of_next)
-    return points, half_prev, half_next, edge_of_prev, edge_of_next, at_corner, np.asarray(where), arc
+    return points, half_prev, half_next, edge_of_next, at_corner, np.asarray(where), arc
 
 
 def _edge_overlaps(where, half_prev, half_next, arc):
@@ -190,7 +191,7 @@ def sample_polygon(polygon: np.ndarray, dx: float, n_layers: int = 3) -> BodyPar
     for k in range(n_layers):
         depth = (k + 0.5) * dx
         layer_poly = _offset_polygon(poly, depth)
-        pts, h_prev, h_next, e_prev, e_next, at_vertex, where, arc = _sample_closed_polyline(layer_poly, dx)
+        pts, h_prev, h_next, e_next, at_vertex, where, arc = _sample_closed_polyline(layer_poly, dx)
         layer_lengths = np.linalg.norm(np.roll(layer_poly, -1, axis=0) - layer_poly, axis=1)
         # half-segments scaled to the hull-surface length of the edge they came from
         scale = lengths / np.maximum(layer_lengths, 1e-300)
