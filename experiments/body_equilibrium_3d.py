@@ -167,8 +167,7 @@ def decay(dx: float = 0.02, threads: int = 1, duration: float = 2.0):
     first oscillations with the linear natural period; writes results/body_heave_decay_3d[_dx<DX>].json."""
     from fsiwave.theory.dispersion import dispersion_k, group_speed
 
-    probe = load_config(text=scene_text(1.0, dx, threads, decay=True)[0])
-    wave_period = 2 * math.pi / math.sqrt(9.81 * 2 * math.pi / probe.wave.wavelength)
+    wave_period = 2 * math.pi / math.sqrt(9.81 * 2 * math.pi / DECAY_TANK[0])  # the scene's (idle) wave: λ = length
     text, (length, width, depth) = scene_text(duration / wave_period, dx, threads, decay=True)
     scene = build_scene(load_config(text=text))
     body = scene.driven[-1]

@@ -14,7 +14,8 @@ Usage: ``python pedal_accuracy.py --only 0.1 --h-factor 2.0`` runs (and caches) 
 length, ``--steep`` the steep case; without them every case is run (or read from the cache of
 ``pedal_common.run_case``) and experiments/results/pedal_accuracy.{csv,md} are written (``--no-steep``
 leaves the steep case out). ``--ten-per-height [--only R]`` runs the acceptance cases at ten particles per
-wave height (``TEN_PER_HEIGHT``) and, without ``--only``, writes pedal_accuracy_ten_per_height.{csv,md}. ``--lattice fixed`` runs the bed on the fixed lattice (``wave.bed_lattice``)
+wave height (``TEN_PER_HEIGHT``) and, without ``--only``, also the small-wave control and writes
+pedal_accuracy_ten_per_height.{csv,md}. ``--lattice fixed`` runs the bed on the fixed lattice (``wave.bed_lattice``)
 and writes pedal_accuracy_fixed.{csv,md}; ``--lattice material`` (the table before that option existed)
 is the default.
 """
@@ -139,7 +140,7 @@ if __name__ == "__main__":
             print(case(*spec, lattice=lattice), flush=True)
         sys.exit(0)
     if "--ten-per-height" in sys.argv:
-        # computes the cases of --only (default all) and writes the table of those already computed
+        # the cases of --only; without it all of them, the control, and the table
         rows = []
         for ratio, spec in TEN_PER_HEIGHT.items():
             if only is None or ratio in only:

@@ -87,12 +87,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         key = text.split(":", 1)[0].strip() if ":" in text else "mesh"
         known = {f.name for f in dataclasses.fields(cb)}
         raise ConfigError(f"body.{key if key in known else 'mesh'}: {text}") from None
-    if cb.heave_offset:
-        body.x = body.x + np.array([0.0, cb.heave_offset, 0.0])
-        keel = float(np.min(body.particles().pos[:, 1]))
-        if keel < -h + dx:
-            raise ConfigError(f"body.heave_offset: the offset hull reaches y = {keel:.4g} m, into the bed "
-                              f"(at {-h:g} m; keep it above {-h + dx:g} m)")
+    body.x = body.x + np.array([0.0, cb.heave_offset, 0.0])  # the equilibrium itself unless offset
     body.recorder = BodyRecorder(every=record_every)
 
     old = scene.particles
@@ -102,6 +97,10 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     new_index = np.cumsum(keep) - 1
     carved = _take(old, keep)
     solid = body.particles()
+    keel = float(np.min(solid.pos[:, 1]))
+    if cb.heave_offset and keel < -h + dx:
+        raise ConfigError(f"body.heave_offset: the offset hull reaches y = {keel:.4g} m, into the bed "
+                          f"(at {-h:g} m; keep it above {-h + dx:g} m)")
     particles = Particles.concatenate([carved, solid])
     body.place_indices(carved.n)
 
