@@ -12,7 +12,11 @@ names get ``_T<N>``, ``_L<L>``); ``--rao-box`` forces the box of ``rao_box_sweep
 forces pitch about G instead, amplitude THETA (rad; names get ``_pitch<THETA>``): the fluid moment about G,
 M = (-C55 + ω² A55) θ - B55 dθ/dt, with C55 = ρ g (I_wp + V (y_B - y_G)) (gravity acts at G), against
 bem2d's A55 and B55. ``--bilge-radius R`` rounds the two bilges to radius R (m; names get ``_r<R>``), the
-reference being the same rounded section.
+reference being the same rounded section. The radiated wave is also measured, at gauges 0.6 and 0.9 m to either
+side of the box over the same window: its energy flux gives the damping the waves carry away,
+B_wave = 2 ρ g |ζ|² c_g / (ω² A²) for both sides, A the forced amplitude; B from the force above it is
+dissipated near the hull rather than radiated. ``--shifting A`` sets ``SPHParams.shifting`` (names get ``_shift<A>``), ``--delta D`` the density
+diffusion coefficient (default 0.1; names get ``_delta<D>``).
 """
 
 import json
@@ -30,12 +34,35 @@ OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_radiation.json
 BEAM, HEIGHT, DRAFT, DEPTH, AMPLITUDE = 0.32, 0.2, 0.1, 0.4, 0.005
 COG_ABOVE_KEEL = None  # None: half the height
 BILGE_RADIUS = 0.0  # m; > 0 rounds the two bilges (``--bilge-radius``)
+GAUGE_OFFSETS = (-0.9, -0.6, 0.6, 0.9)  # m from the box centre
+
+
+def radiated_wave(t, elevation, omega, period, depth):
+    """Amplitude (m) of the wave radiated to the gauges: a sin/cos/mean least-squares fit of each gauge's
+    elevation (m, shape (n_t, n_gauges), at times t s) at omega (rad/s) over the window from when the
+    front, ramped over a period, has passed the farthest gauge by a period to the end; the mean over the
+    gauges, each gauge's amplitude, the window (s) and the group speed (m/s) of the wave in ``depth`` (m)."""
+    from fsiwave.theory.dispersion import dispersion_k, group_speed
+
+    k = float(dispersion_k(omega, depth, G))
+    speed = float(group_speed(k, depth, G))
+    start = 2 * period + max(abs(o) for o in GAUGE_OFFSETS) / speed
+    sel = t >= start
+    if sel.sum() < 10:
+        return {"amplitude": float("nan"), "amplitudes": [], "window": [start, float(t[-1])],
+                "group_speed": speed}
+    basis = np.column_stack([np.sin(omega * t[sel]), np.cos(omega * t[sel]), np.ones(sel.sum())])
+    coef = np.linalg.lstsq(basis, elevation[sel], rcond=None)[0]
+    amplitudes = np.hypot(coef[0], coef[1])
+    return {"amplitude": float(np.mean(amplitudes)), "amplitudes": [float(a) for a in amplitudes],
+            "window": [start, float(t[-1])], "group_speed": speed}
 
 
 def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-slip", out=OUT, pitch=None,
-         length=3.0):
+         length=3.0, shifting=0.0, delta=0.1):
     """Force the box in heave (amplitude AMPLITUDE, m) or, with ``pitch`` (rad), in pitch about G at ``omega``
-    (rad/s) in a periodic still tank ``length`` (m) long; fit the fluid force (moment about G) over all but the
+    (rad/s) in a periodic still tank ``length`` (m) long (particle shifting coefficient ``shifting``, density
+    diffusion ``delta``); fit the fluid force (moment about G) over all but the
     first (ramp) period of ``periods`` (at least 3) and return the SPH and bem2d added mass and damping of
     that mode."""
     from fsiwave.bodies import ForcedOscillation
@@ -57,12 +84,23 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
     motion = ForcedOscillation(dof, amplitude, omega, ramp_periods=1.0)
     particles, params, body = still_tank(outline, dx=dx, length=length, depth=DEPTH, draft=DRAFT,
                                          cog=(0.0, cog_above_keel), dofs=(dof,), alpha=alpha, prescribed=motion,
-                                         h_factor=h_factor, slip=slip)
+                                         h_factor=h_factor, slip=slip, shifting=shifting,
+                                         delta=delta)
     period = 2 * math.pi / omega
+    gauges = body.x[0] + np.array(GAUGE_OFFSETS)
+    gauge_t, gauge_eta = [], []
+
+    def record_gauges(solver):
+        if solver.n_steps % 4 == 0:
+            gauge_t.append(solver.t)
+            gauge_eta.append(solver.surface_elevation(gauges % length))
+
     start = time.time()
-    t, _, force, solver = run(particles, params, body, periods * period, every=2)
+    t, _, force, solver = run(particles, params, body, periods * period, every=2, callback=record_gauges)
     wall = time.time() - start
     window = t >= period
+    wave = radiated_wave(np.array(gauge_t), np.array(gauge_eta), omega, period, DEPTH)
+    wave_damping = 2 * RHO0 * G * wave["amplitude"] ** 2 * wave["group_speed"] / (omega * amplitude) ** 2
     if pitch is None:
         load = force[window, 1] - mass * G
     else:
@@ -75,16 +113,19 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
     sph_damping = -coef[1] / (omega * amplitude)
     tag = "33" if pitch is None else "55"
     result = {"omega": omega, "alpha": alpha, "dx": dx, "periods": periods, "tank_length": length,
-              "h_factor": params.h_factor, "slip": slip, "mode": dof,
+              "h_factor": params.h_factor, "slip": slip, "shifting": shifting, "delta": delta, "mode": dof,
               "amplitude": amplitude, f"bem_A{tag}": added, f"bem_B{tag}": damping, f"C{tag}": stiffness,
               f"sph_A{tag}": float(sph_added), f"sph_B{tag}": float(sph_damping), "fit_sin": float(coef[0]),
               "fit_cos": float(coef[1]), "expected_sin": expected_sin, "expected_cos": expected_cos,
+              "gauge_offsets": list(GAUGE_OFFSETS), "gauge_amplitudes": wave["amplitudes"],
+              "wave_window_s": wave["window"], f"wave_B{tag}": float(wave_damping),
               "particles": int(particles.n), "steps": int(solver.n_steps), "wall_seconds": wall}
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(result, indent=1))
     print(f"omega {omega}: A{tag} SPH {sph_added:.4g} vs bem2d {added:.4g} ({100 * (sph_added / added - 1):+.1f} %); "
           f"B{tag} SPH {sph_damping:.4g} vs bem2d {damping:.4g} ({100 * (sph_damping / damping - 1):+.1f} %); "
-          f"in-phase fit {coef[0]:.4g} vs {expected_sin:.4g}; "
+          f"in-phase fit {coef[0]:.4g} vs {expected_sin:.4g}; radiated-wave B{tag} {wave_damping:.4g} "
+          f"({100 * (wave_damping / damping - 1):+.1f} %); "
           f"{particles.n} particles, {solver.n_steps} steps, {wall:.0f} s")
     return result
 
@@ -97,13 +138,16 @@ if __name__ == "__main__":
     periods, periods_suffix, argv = float_option(argv, "--periods", "T", 3.0)
     length, length_suffix, argv = float_option(argv, "--tank-length", "L", 3.0)
     BILGE_RADIUS, bilge_suffix, argv = float_option(argv, "--bilge-radius", "r", 0.0)
+    shifting, shifting_suffix, argv = float_option(argv, "--shifting", "shift", 0.0)
+    delta, delta_suffix, argv = float_option(argv, "--delta", "delta", 0.1)
     if "--rao-box" in argv:
         argv.remove("--rao-box")
         BEAM, HEIGHT, DRAFT, DEPTH, COG_ABOVE_KEEL = 0.3, 0.16, 0.08, 0.3, 0.05
         suffix += f"_raobox_w{float(argv[0]) if argv else 6.7:g}"
-    suffix += pitch_suffix + periods_suffix + length_suffix + bilge_suffix
+    suffix += pitch_suffix + periods_suffix + length_suffix + bilge_suffix + shifting_suffix + delta_suffix
     values = [float(a) for a in argv[:2]]
     if suffix and len(values) > 1:
         suffix = f"_a{values[1]:g}" + suffix
     main(*values, dx=dx, h_factor=h_factor, slip=slip, out=OUT.with_name(f"body_radiation{suffix}.json"),
-         pitch=pitch_amplitude, periods=periods, length=length)
+         pitch=pitch_amplitude, periods=periods, length=length, shifting=shifting,
+         delta=delta)

@@ -132,13 +132,14 @@ def slip_option(argv):
     return slip, f"_{slip}", argv
 
 
-def run(particles, params, body, t_end: float, every: int = 10):
-    """Advance a solver with ``body`` as its driven group to ``t_end`` (s); returns (time, motion, fluid_force, solver)."""
+def run(particles, params, body, t_end: float, every: int = 10, callback=None):
+    """Advance a solver with ``body`` as its driven group to ``t_end`` (s), calling ``callback(solver)`` after
+    every step if given; returns (time, motion, fluid_force, solver)."""
     from fsiwave.bodies import BodyRecorder
 
     body.recorder = BodyRecorder(every=every)
     solver = Solver(particles, params, driven=[body])
-    solver.advance(t_end)
+    solver.advance(t_end, callback=callback)
     data = body.recorder.arrays()
     return data["time"], data["motion"], data["fluid_force"], solver
 
