@@ -15,7 +15,10 @@ bem2d's A55 and B55. ``--bilge-radius R`` rounds the two bilges to radius R (m; 
 reference being the same rounded section. The radiated wave is also measured, at gauges 0.6 and 0.9 m to either
 side of the box over the same window: its energy flux gives the damping the waves carry away,
 B_wave = 2 ρ g |ζ|² c_g / (ω² A²) for both sides, A the forced amplitude; B from the force above it is
-dissipated near the hull rather than radiated. ``--shifting A`` sets ``SPHParams.shifting`` (names get ``_shift<A>``), ``--delta D`` the density
+dissipated near the hull rather than radiated. The fluid's vorticity (least-squares velocity gradient over
+each particle's neighbours within 2.5 dx) is sampled a quarter period apart over the last period: its rms
+within 0.06 m of the two bilges and, for comparison, in a disc of the same size at the keel's depth 0.6 m
+from the box (potential flow and the waves have none). ``--shifting A`` sets ``SPHParams.shifting`` (names get ``_shift<A>``), ``--delta D`` the density
 diffusion coefficient (default 0.1; names get ``_delta<D>``).
 """
 
@@ -58,6 +61,28 @@ def radiated_wave(t, elevation, omega, period, depth):
             "window": [start, float(t[-1])], "group_speed": speed}
 
 
+VORTICITY_RADIUS = 0.06  # m around each bilge
+
+
+def vorticity(pos, vel, dx, centres, radius):
+    """Rms vorticity (1/s) of the 2D fluid particles (positions ``pos`` m, velocities ``vel`` m/s) within
+    ``radius`` (m) of each of ``centres``, from a least-squares fit of the velocity gradient over each
+    particle's neighbours within 2.5 dx (m)."""
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(pos)
+    out = []
+    for centre in centres:
+        inside = np.flatnonzero(np.hypot(*(pos - np.asarray(centre)).T) < radius)
+        values = []
+        for i in inside:
+            near = tree.query_ball_point(pos[i], 2.5 * dx)
+            gradient = np.linalg.lstsq(pos[near] - pos[i], vel[near] - vel[i], rcond=None)[0]
+            values.append(gradient[0, 1] - gradient[1, 0])  # dv_y/dx - dv_x/dy
+        out.append(float(np.sqrt(np.mean(np.square(values)))) if values else float("nan"))
+    return out
+
+
 def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-slip", out=OUT, pitch=None,
          length=3.0, shifting=0.0, delta=0.1):
     """Force the box in heave (amplitude AMPLITUDE, m) or, with ``pitch`` (rad), in pitch about G at ``omega``
@@ -89,15 +114,31 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
     period = 2 * math.pi / omega
     gauges = body.x[0] + np.array(GAUGE_OFFSETS)
     gauge_t, gauge_eta = [], []
+    snapshot_times = [periods * period - k * period / 4 for k in (3, 2, 1)]
+    bilges = [(body.x[0] - BEAM / 2, -DRAFT), (body.x[0] + BEAM / 2, -DRAFT)]
+    background = [(body.x[0] + BEAM / 2 + 0.6, -DRAFT)]
+    vorticity_samples = []
 
     def record_gauges(solver):
         if solver.n_steps % 4 == 0:
             gauge_t.append(solver.t)
             gauge_eta.append(solver.surface_elevation(gauges % length))
+        if snapshot_times and solver.t >= snapshot_times[0]:
+            snapshot_times.pop(0)
+            vorticity_samples.append(fluid_vorticity(solver))
+
+    def fluid_vorticity(solver):
+        from fsiwave.sph import FLUID
+
+        state = solver.particles
+        fluid = state.kind == FLUID
+        return vorticity(state.pos[fluid], state.vel[fluid], dx, bilges + background, VORTICITY_RADIUS)
 
     start = time.time()
     t, _, force, solver = run(particles, params, body, periods * period, every=2, callback=record_gauges)
     wall = time.time() - start
+    vorticity_samples.append(fluid_vorticity(solver))
+    vorticity_rms = np.sqrt(np.mean(np.square(vorticity_samples), axis=0))
     window = t >= period
     wave = radiated_wave(np.array(gauge_t), np.array(gauge_eta), omega, period, DEPTH)
     wave_damping = 2 * RHO0 * G * wave["amplitude"] ** 2 * wave["group_speed"] / (omega * amplitude) ** 2
@@ -119,13 +160,16 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
               "fit_cos": float(coef[1]), "expected_sin": expected_sin, "expected_cos": expected_cos,
               "gauge_offsets": list(GAUGE_OFFSETS), "gauge_amplitudes": wave["amplitudes"],
               "wave_window_s": wave["window"], f"wave_B{tag}": float(wave_damping),
+              "bilge_vorticity_rms": [float(v) for v in vorticity_rms[:2]],
+              "background_vorticity_rms": float(vorticity_rms[2]),
               "particles": int(particles.n), "steps": int(solver.n_steps), "wall_seconds": wall}
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(result, indent=1))
     print(f"omega {omega}: A{tag} SPH {sph_added:.4g} vs bem2d {added:.4g} ({100 * (sph_added / added - 1):+.1f} %); "
           f"B{tag} SPH {sph_damping:.4g} vs bem2d {damping:.4g} ({100 * (sph_damping / damping - 1):+.1f} %); "
           f"in-phase fit {coef[0]:.4g} vs {expected_sin:.4g}; radiated-wave B{tag} {wave_damping:.4g} "
-          f"({100 * (wave_damping / damping - 1):+.1f} %); "
+          f"({100 * (wave_damping / damping - 1):+.1f} %); vorticity rms at the bilges "
+          f"{vorticity_rms[0]:.3g} / {vorticity_rms[1]:.3g} 1/s, away {vorticity_rms[2]:.3g} 1/s; "
           f"{particles.n} particles, {solver.n_steps} steps, {wall:.0f} s")
     return result
 
