@@ -12,14 +12,14 @@ names get ``_T<N>``, ``_L<L>``); ``--rao-box`` forces the box of ``rao_box_sweep
 forces pitch about G instead, amplitude THETA (rad; names get ``_pitch<THETA>``): the fluid moment about G,
 M = (-C55 + ω² A55) θ - B55 dθ/dt, with C55 = ρ g (I_wp + V (y_B - y_G)) (gravity acts at G), against
 bem2d's A55 and B55. ``--bilge-radius R`` rounds the two bilges to radius R (m; names get ``_r<R>``), the
-reference being the same rounded section. The radiated wave is also measured, at gauges 0.6 and 0.9 m to either
-side of the box over the same window: its energy flux gives the damping the waves carry away,
-B_wave = 2 ρ g |ζ|² c_g / (ω² A²) for both sides, A the forced amplitude; B from the force above it is
-dissipated near the hull rather than radiated. The fluid's vorticity (least-squares velocity gradient over
-each particle's neighbours within 2.5 dx) is sampled a quarter period apart over the last period: its rms
-within 0.06 m of the two bilges and, for comparison, in a disc of the same size at the keel's depth 0.6 m
-from the box (potential flow and the waves have none). ``--shifting A`` sets ``SPHParams.shifting`` (names get ``_shift<A>``), ``--delta D`` the density
-diffusion coefficient (default 0.1; names get ``_delta<D>``).
+reference being the same rounded section. The radiated wave is also measured, at gauges 0.6 and 0.9 m to
+either side of the box (fitted once the ramped front has passed them by a period): its energy flux gives the damping the waves carry away, B_wave =
+2 ρ g |ζ|² c_g / (ω² A²) for both sides, A the forced amplitude; B from the force above it is dissipated near
+the hull rather than radiated. The fluid's vorticity (least-squares velocity gradient over each particle's
+neighbours within 2.5 dx) is sampled a quarter period apart over the last period: its rms within 0.06 m of the
+two bilges and, for comparison, in a disc of the same size at the keel's depth 0.6 m from the box (potential
+flow and the waves have none). ``--shifting A`` sets ``SPHParams.shifting`` (names get ``_shift<A>``),
+``--delta D`` the density diffusion coefficient (default 0.1; names get ``_delta<D>``).
 """
 
 import json
@@ -87,9 +87,9 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
          length=3.0, shifting=0.0, delta=0.1):
     """Force the box in heave (amplitude AMPLITUDE, m) or, with ``pitch`` (rad), in pitch about G at ``omega``
     (rad/s) in a periodic still tank ``length`` (m) long (particle shifting coefficient ``shifting``, density
-    diffusion ``delta``); fit the fluid force (moment about G) over all but the
-    first (ramp) period of ``periods`` (at least 3) and return the SPH and bem2d added mass and damping of
-    that mode."""
+    diffusion ``delta``); fit the fluid force (moment about G) over all but the first (ramp) period of
+    ``periods`` (at least 3) and return the SPH and bem2d added mass and damping of that mode, the damping
+    carried by the radiated wave and the vorticity near the bilges."""
     from fsiwave.bodies import ForcedOscillation
     from fsiwave.bodies.hullforms import rounded_box_outline
     from fsiwave.theory.bem2d import hydrostatics, section_rao
