@@ -8,7 +8,9 @@ Usage: python experiments/body_equilibrium.py [--dx DX] [--h-factor H] [--releas
 [t_end [alpha ...]]; a
 run with --dx or --h-factor writes body_equilibrium_<alpha>_dx<DX>_h<H>.json (``_release<T>`` added when the
 body is held for the first T seconds while the fluid settles; drifts are then measured after the release;
-``--shifting A`` sets ``SPHParams.shifting`` and adds ``_shift<A>``).
+``--shifting A`` sets ``SPHParams.shifting`` and adds ``_shift<A>``; ``--cog-x X`` moves G X m towards +x, so
+that the box floats trimmed at the equilibrium the hydrostatics solve for (names get ``_cogx<X>``): the
+box is then not symmetric and the pitch drift, measured from that trim, is a real test).
 """
 
 import json
@@ -24,9 +26,9 @@ from body_tank import box_polygon, run, still_tank  # noqa: E402
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
 
-def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=0.0):
+def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=0.0, cog_x=0.0):
     particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=dx, length=2.0, depth=0.4, draft=draft,
-                                         cog=(0.0, 0.1), alpha=alpha, h_factor=h_factor, shifting=shifting,
+                                         cog=(cog_x, 0.1), alpha=alpha, h_factor=h_factor, shifting=shifting,
                                          release_time=release)
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=20)
@@ -34,9 +36,11 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=
     y0 = body.hydrostatics.cog_position[1]
     free = t >= release
     heave = motion[:, 1] - y0
-    pitch = np.degrees(motion[:, 4])
+    trim = np.degrees(body.hydrostatics.trim) if cog_x else 0.0
+    pitch = np.degrees(motion[:, 4]) - trim
     energy = solver.energy()
-    return {"alpha": alpha, "t_end": t_end, "release": release, "shifting": shifting, "dx": dx, "h_factor": params.h_factor, "particles": int(particles.n), "steps": int(solver.n_steps),
+    return {"alpha": alpha, "t_end": t_end, "release": release, "shifting": shifting, "cog_x": cog_x,
+            "equilibrium_trim_deg": float(trim), "dx": dx, "h_factor": params.h_factor, "particles": int(particles.n), "steps": int(solver.n_steps),
             "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / draft),
             "max_abs_pitch_deg": float(np.max(np.abs(pitch[free]))),
             "mean_Fy_over_weight": float(np.mean(force[t > 0.2, 1]) / (body.mass * 9.81)),
@@ -51,11 +55,12 @@ if __name__ == "__main__":
     (dx, h_factor, suffix), args = options(sys.argv[1:])
     release, release_suffix, args = float_option(args, "--release", "release")
     shifting, shifting_suffix, args = float_option(args, "--shifting", "shift")
-    suffix += release_suffix + shifting_suffix
+    cog_x, cog_suffix, args = float_option(args, "--cog-x", "cogx")
+    suffix += release_suffix + shifting_suffix + cog_suffix
     t_end = float(args[0]) if args else 3.0
     alphas = [float(a) for a in args[1:]] or [0.02, 0.1]
     for alpha in alphas:
-        r = case(alpha, t_end, dx=dx, h_factor=h_factor, release=release, shifting=shifting)
+        r = case(alpha, t_end, dx=dx, h_factor=h_factor, release=release, shifting=shifting, cog_x=cog_x)
         RESULTS.mkdir(exist_ok=True)
         (RESULTS / f"body_equilibrium_{alpha:g}{suffix}.json").write_text(json.dumps(r, indent=1))
         print(f"alpha={r['alpha']}: max|heave|/draft = {r['max_abs_heave_over_draft']:.4f} (target < 0.01), "

@@ -19,6 +19,9 @@ The summary also gives the heave beside the water's own mean level (``level_rela
 the fluid's rest lattice settles at h = 2 dx.
 Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]
 [--compact]``; ``... analyse NAME`` adds the level-relative heave to results/NAME.json from its run file.
+``--cog-offset X Z`` moves G by X m along the box and Z m across it (names get ``_cog<X>_<Z>``): the box then
+floats trimmed and heeled at the equilibrium the hydrostatics solve for, no longer symmetric, and roll and
+pitch are measured from that attitude (a level box in these tanks keeps them by symmetry).
 ``... decay [dx [threads [duration]]]``: the heave decay check instead: the box, heave free only, released
 20 % of its draft too deep in a 1.6 × 1.2 m basin 0.3 m deep with walls across (``DECAY_TANK``), 2 s; the
 period between alternate zero crossings before the side walls' reflection returns, against the linear
@@ -68,7 +71,7 @@ periods = {periods}
 mesh = "{mesh}"
 draft = 0.1
 x = {x}
-cog = [0.0, 0.05, 0.0]
+cog = [{cog_x}, 0.05, {cog_z}]
 dofs = {dofs}
 release = {release}
 heave_offset = {heave_offset}
@@ -106,7 +109,8 @@ def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
     return aligned(0.32, 0.34), aligned(0.2, 0.15), 0.3
 
 
-def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", compact=False, decay=False):
+def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", compact=False, decay=False,
+               cog_offset=(0.0, 0.0)):
     """The scene of the run: the equilibrium tank, or (``decay``) the heave decay basin."""
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
@@ -117,17 +121,20 @@ def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattic
                         depth=depth, probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
                         x=round(length / 2, 9), sides="walls" if decay else "periodic",
                         dofs='["heave"]' if decay else '["heave", "roll", "pitch"]',
-                        heave_offset=DECAY_OFFSET if decay else 0.0), (length, width, depth)
+                        heave_offset=DECAY_OFFSET if decay else 0.0, cog_x=cog_offset[0],
+                        cog_z=cog_offset[1]), (length, width, depth)
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice", compact: bool = False):
-    text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, compact)
+         sampling: str = "lattice", compact: bool = False, cog_offset=(0.0, 0.0)):
+    text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, compact,
+                                              cog_offset=cog_offset)
     scene = build_scene(load_config(text=text))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     name += "_lattice" if sampling == "lattice" else ""
     name += "_compact" if compact else ""
+    name += f"_cog{cog_offset[0]:g}_{cog_offset[1]:g}" if any(cog_offset) else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -154,8 +161,10 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     if np.any(free):
         summary.update({"max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / DRAFT),
                         "mean_heave_over_draft_free": float(np.mean(heave[free]) / DRAFT),
-                        "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3])))),
-                        "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4])))),
+                        "equilibrium_roll_pitch_deg": [float(np.degrees(a)) for a in motion[0, 3:5]],
+                        "max_abs_roll_deg": float(np.degrees(np.max(np.abs(motion[free, 3] - motion[0, 3])))),
+                        "max_abs_pitch_deg": float(np.degrees(np.max(np.abs(motion[free, 4] - motion[0, 4])))),
+                        "end_roll_pitch_deg": [float(np.degrees(motion[-1, k] - motion[0, k])) for k in (3, 4)],
                         "heave_series": [[float(a), float(b)] for a, b in zip(t[::10], heave[::10])]})
         summary.update(level_relative(RESULTS / f"{name}.h5", release))
     (RESULTS / f"{name}.json").write_text(json.dumps(summary, indent=1))
@@ -244,6 +253,11 @@ if __name__ == "__main__":
     compact = "--compact" in args
     if compact:
         args.remove("--compact")
+    cog_offset = (0.0, 0.0)
+    if "--cog-offset" in args:
+        k = args.index("--cog-offset")
+        cog_offset = (float(args[k + 1]), float(args[k + 2]))
+        del args[k:k + 3]
     sampling = "lattice"
     if "--sampling" in args:
         k = args.index("--sampling")
@@ -251,4 +265,4 @@ if __name__ == "__main__":
         del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0, sampling, compact)
+         float(args[4]) if len(args) > 4 else 0.0, sampling, compact, cog_offset)
