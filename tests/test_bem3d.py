@@ -59,7 +59,9 @@ def test_results_follow_the_callers_frequency_order():
     args = (0.3, 6.4, (0.0, -0.05, 0.0), np.diag([0.02, 0.06, 0.05]))
     up = hull_rao(box, [5.0, 8.0], *args, dofs=("heave",), panel_size=0.05)
     down = hull_rao(box, [8.0, 5.0], *args, dofs=("heave",), panel_size=0.05)
-    # (the panel solver repeats itself to about 1e-6, not to round-off)
-    assert np.allclose(down.rao[::-1], up.rao, rtol=1e-4)
-    assert np.allclose(down.added_mass[::-1], up.added_mass, rtol=1e-4)
-    assert down.heave_rao[1] == pytest.approx(up.heave_rao[0], rel=1e-4) and down.k[0] > down.k[1]
+    # The panel solver does not repeat itself to round-off (threaded linear algebra): measured run to run,
+    # the heave RAO at 8 rad/s, near the heave resonance, moves between repeated calls by 4e-7 to about
+    # 1e-4 of its value. A swapped order would be off by the 53 % between the two frequencies' RAOs.
+    assert np.allclose(down.rao[::-1], up.rao, rtol=1e-3)
+    assert np.allclose(down.added_mass[::-1], up.added_mass, rtol=1e-3)
+    assert down.heave_rao[1] == pytest.approx(up.heave_rao[0], rel=1e-3) and down.k[0] > down.k[1]
