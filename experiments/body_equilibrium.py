@@ -36,7 +36,7 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=
     y0 = body.hydrostatics.cog_position[1]
     free = t >= release
     heave = motion[:, 1] - y0
-    trim = np.degrees(body.hydrostatics.trim) if cog_x else 0.0
+    trim = np.degrees(body.hydrostatics.trim)  # 0 for the level box
     pitch = np.degrees(motion[:, 4]) - trim
     energy = solver.energy()
     return {"alpha": alpha, "t_end": t_end, "release": release, "shifting": shifting, "cog_x": cog_x,

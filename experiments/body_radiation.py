@@ -40,6 +40,13 @@ BILGE_RADIUS = 0.0  # m; > 0 rounds the two bilges (``--bilge-radius``)
 GAUGE_OFFSETS = (-0.9, -0.6, 0.6, 0.9)  # m from the box centre
 
 
+def fit_sin_cos(t, signal, omega):
+    """Least-squares (sin, cos, mean) coefficients of ``signal`` (shape (n_t,) or (n_t, n)) at times t (s,
+    not necessarily uniform: the solver's step varies) at omega (rad/s): signal ≈ a sin ωt + b cos ωt + c."""
+    basis = np.column_stack([np.sin(omega * t), np.cos(omega * t), np.ones(len(t))])
+    return np.linalg.lstsq(basis, signal, rcond=None)[0]
+
+
 def radiated_wave(t, elevation, omega, period, depth):
     """Amplitude (m) of the wave radiated to the gauges: a sin/cos/mean least-squares fit of each gauge's
     elevation (m, shape (n_t, n_gauges), at times t s) at omega (rad/s) over the window from when the
@@ -54,8 +61,7 @@ def radiated_wave(t, elevation, omega, period, depth):
     if sel.sum() < 10:
         return {"amplitude": float("nan"), "amplitudes": [], "window": [start, float(t[-1])],
                 "group_speed": speed}
-    basis = np.column_stack([np.sin(omega * t[sel]), np.cos(omega * t[sel]), np.ones(sel.sum())])
-    coef = np.linalg.lstsq(basis, elevation[sel], rcond=None)[0]
+    coef = fit_sin_cos(t[sel], elevation[sel], omega)
     amplitudes = np.hypot(coef[0], coef[1])
     return {"amplitude": float(np.mean(amplitudes)), "amplitudes": [float(a) for a in amplitudes],
             "window": [start, float(t[-1])], "group_speed": speed}
@@ -146,8 +152,7 @@ def main(omega=6.7, alpha=0.02, periods=3.0, dx=0.02, h_factor=None, slip="no-sl
         load = force[window, 1] - mass * G
     else:
         load = body.recorder.arrays()["fluid_moment"][window, 1]
-    basis = np.column_stack([np.sin(omega * t[window]), np.cos(omega * t[window]), np.ones(window.sum())])
-    coef = np.linalg.lstsq(basis, load, rcond=None)[0]
+    coef = fit_sin_cos(t[window], load, omega)
     expected_sin = (-stiffness + omega ** 2 * added) * amplitude
     expected_cos = -damping * omega * amplitude
     sph_added = (coef[0] / amplitude + stiffness) / omega ** 2
