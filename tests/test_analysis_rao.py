@@ -148,3 +148,14 @@ def test_time_domain_pipeline_reproduces_reference_phases():
     got = res.to_point("bem2d")
     for name in ("heave_amplitude", "heave_phase", "pitch_amplitude", "pitch_phase", "wavelength"):
         assert getattr(got, name) == pytest.approx(getattr(expected, name), rel=1e-6, abs=1e-6)
+
+
+def test_reference_points_take_heave_and_pitch_from_the_six_modes_of_a_3d_result():
+    from types import SimpleNamespace
+
+    # HullRAO order: surge, heave, sway, roll, pitch, yaw; pitch per ka = |θ| / k
+    result = SimpleNamespace(omega=np.array([6.0]), k=np.array([4.0]), rao=np.array([[0.3, 0.5j, 0.0, 0.0, 2.0, 0.1]]))
+    (point,) = points_from_section(result, method="bem3d")
+    assert point.heave_amplitude == pytest.approx(0.5) and point.heave_phase == pytest.approx(90.0)
+    assert point.pitch_amplitude == pytest.approx(0.5) and point.pitch_phase == pytest.approx(0.0)
+    assert point.wavelength == pytest.approx(2 * math.pi / 4.0)

@@ -65,3 +65,38 @@ def test_results_follow_the_callers_frequency_order():
     assert np.allclose(down.rao[::-1], up.rao, rtol=1e-3)
     assert np.allclose(down.added_mass[::-1], up.added_mass, rtol=1e-3)
     assert down.heave_rao[1] == pytest.approx(up.heave_rao[0], rel=1e-3) and down.k[0] > down.k[1]
+
+
+def test_rao_sweep_reference_of_a_3d_scene_body_floats_it_and_follows_a_long_wave(tmp_path):
+    # The `fsiwave rao` path in 3D: the scene's body, placed as it floats (Archimedes: draft m / (ρ L W)),
+    # and the reference rows from it, which in a 12 m wave follow the surface (heave → a, pitch → k a, as
+    # the plain hull_rao check above).
+    from fsiwave.commands.rao import reference_points
+    from fsiwave.scenes import build_scene, load_config
+    from fsiwave.scenes.body import body_reference_inputs
+
+    mesh_path = tmp_path / "box.stl"
+    box_mesh(0.24, 0.24, 0.3).export(mesh_path)  # the default panels: a sixth of the draft
+    config = load_config(overrides=[
+        "tank.kind=pedal", "tank.dim=3", "tank.length=1.0", "tank.width=0.52", "tank.depth=0.3",
+        "wave.wavelength=1.0", "sph.dx=0.02", f"body.mesh='{mesh_path.as_posix()}'", "body.draft=0.15",
+        "body.cog=[0.0, 0.05, 0.0]", "body.x=0.5", "body.dofs=['surge', 'heave', 'pitch']",
+        "body.spring={surge = 15.0}", "output.probes_x=[0.25]"])
+    inputs = body_reference_inputs(build_scene(config))
+    # level box of mass ρ L W T: keel at y = -T, centred on (x, W_tank / 2)
+    assert inputs["mass"] == pytest.approx(RHO * 0.24 * 0.24 * 0.15, rel=1e-6)
+    np.testing.assert_allclose(inputs["mesh"].bounds, [[0.38, -0.15, 0.14], [0.62, 0.15, 0.38]], atol=1e-6)
+    np.testing.assert_allclose(inputs["cog"], (0.5, -0.1, 0.26), atol=1e-9)
+    assert inputs["springs"] == {"surge": 15.0} and inputs["dofs"] == ("surge", "heave", "pitch")
+    inputs["springs"] = {}  # moored, the hull would not follow a wave this long (the spring's period is 4.8 s)
+    inputs["mesh"].apply_translation(-inputs["cog"] * np.array([1.0, 0.0, 1.0]))
+    inputs["cog"] = inputs["cog"] * np.array([0.0, 1.0, 0.0])
+    k = 2 * math.pi / 12.0
+    omega = math.sqrt(G * k * math.tanh(k * 0.3))
+    (point,) = reference_points(inputs, [omega], 0.3, "airy", "bem3d")
+    assert point.method == "bem3d" and point.wavelength == pytest.approx(12.0, rel=1e-6)
+    assert point.heave_amplitude == pytest.approx(1.0, abs=0.02)
+    assert point.pitch_amplitude == pytest.approx(1.0, abs=0.05)
+    assert point.pitch_phase == pytest.approx(90.0, abs=6.0)
+    with pytest.raises(ValueError, match="incident: the 3D reference has the finite-depth"):
+        reference_points(inputs, [omega], 0.3, "deep", "bem3d")

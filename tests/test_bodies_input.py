@@ -240,3 +240,11 @@ def test_body_from_hull_metadata_2d_and_3d(hull):
         assert particles.dim == dim and particles.n == body.layout.n
         # the G of the placed body is where the equilibrium put it
         np.testing.assert_allclose(body.x, eq.cog_position, atol=1e-12)
+
+
+def test_hull_half_length_is_half_the_hulls_extent_along_the_tank_in_2d_and_3d():
+    from fsiwave.scenes.body import hull_half_length
+
+    for dim in (2, 3):  # 2D: the section polygon; 3D: the mesh
+        body = body_from_config(box_mesh(0.32, 0.2, 0.2), draft=0.1, cog=(0, 0.05, 0), dim=dim, dx=0.02)
+        assert hull_half_length(body) == pytest.approx(0.16, abs=1e-12)

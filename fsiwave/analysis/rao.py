@@ -218,14 +218,16 @@ def motion_rao_from_columns(t, motion, omega, incident, depth, g=9.81, t_start=N
 
 
 def points_from_section(result, method: str = "bem2d", wall_seconds: float = 0.0) -> list[RAOPoint]:
-    """RAO points of a linear reference (:class:`fsiwave.theory.bem2d.SectionRAO`, per unit incident
-    amplitude, phases relative to the crest at the centre of gravity) as CSV rows."""
+    """RAO points of a linear reference (:class:`fsiwave.theory.bem2d.SectionRAO`, modes surge, heave,
+    pitch, or :class:`fsiwave.theory.bem3d.HullRAO`, its six tank modes; per unit incident amplitude,
+    phases relative to the crest at the centre of gravity) as CSV rows."""
     omega = np.atleast_1d(result.omega)
     k = np.atleast_1d(result.k)
     rao = np.atleast_2d(result.rao)
+    pitch_mode = 4 if rao.shape[1] == 6 else 2
     points = []
     for w, kk, r in zip(omega, k, rao):
-        pitch = r[2] / kk
+        pitch = r[pitch_mode] / kk
         points.append(RAOPoint(omega=float(w), period=2 * math.pi / w, wavelength=2 * math.pi / kk,
                                method=method, incident_amplitude=1.0, heave_amplitude=float(abs(r[1])),
                                heave_phase=math.degrees(np.angle(r[1])), pitch_amplitude=float(abs(pitch)),

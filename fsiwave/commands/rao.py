@@ -4,10 +4,10 @@
 [--workers N] [--set section.key=value]...`` runs one tank point per swept value and wavemaker
 (:func:`run_rao_point`), stores each point atomically under ``DIR/points/`` as it finishes (a rerun
 skips the points already there), and writes ``DIR/rao.csv`` and ``DIR/rao.h5`` (columns of
-:data:`fsiwave.analysis.rao.CSV_COLUMNS`, the SPH points followed by the 2D linear potential-flow
-reference of :func:`fsiwave.theory.bem2d.section_rao` at the same frequencies) and ``DIR/rao.png``
-(RAO against λ/L, every method and the reference on one figure). Bad input exits with code 2 and a
-message naming the key.
+:data:`fsiwave.analysis.rao.CSV_COLUMNS`, the SPH points followed by the linear potential-flow
+reference at the same frequencies: in 2D :func:`fsiwave.theory.bem2d.section_rao`, in 3D (head seas)
+:func:`fsiwave.theory.bem3d.hull_rao` when Capytaine is installed) and ``DIR/rao.png`` (RAO against λ/L,
+every method and the reference on one figure). Bad input exits with code 2 and a message naming the key.
 
 One point (SI units):
 
@@ -158,19 +158,23 @@ def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> 
     return True
 
 
-def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True, records_dir=None) -> dict:
+def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True, records_dir=None,
+                  free_width: float | None = None) -> dict:
     """Run one RAO point (body-free run, then the run with the body) and return its results.
 
     ``point``: a :class:`fsiwave.sweep.SweepPoint`; ``config_text``: the sweep's TOML scene;
     ``overrides``: ``--set`` strings; ``relaxation``: the pedal tank's relaxation zone; ``records_dir``:
-    folder for ``<point.key>.npz`` with the records (re-analysable by :func:`analyse_point`). Returns the
+    folder for ``<point.key>.npz`` with the records (re-analysable by :func:`analyse_point`);
+    ``free_width`` (m): in a 3D tank with periodic sides, the width of the body-free run (the incident
+    wave does not vary across the tank, so a narrower tank measures it at less cost). Returns the
     :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
     (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
-    ``tank_length``, ``body_x`` (m),
-    ``wall_seconds_free`` (s) and ``particles_free``/``steps_free`` of the body-free run.
+    ``tank_length``, ``body_x`` (m), ``surge_amplitude`` (|x|/a, -) and ``surge_phase`` (deg; NaN with surge
+    held), ``wall_seconds_free`` (s) and ``particles_free``/``steps_free`` of the body-free run.
     """
     from fsiwave.scenes import build_scene
-    from fsiwave.scenes.body import add_pedal_relaxation, attach_body, scene_body, start_with_pedal_wave
+    from fsiwave.scenes.body import (add_pedal_relaxation, attach_body, hull_half_length, scene_body,
+                                     start_with_pedal_wave)
     from fsiwave.scenes.config import BodyConfig, load_config
     from fsiwave.simulation import Simulation
     from fsiwave.theory import dispersion_k
@@ -182,7 +186,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     t0, t1 = fig["window"]
 
     body = scene_body(build_scene(config))
-    half_body = 0.5 * float(np.ptp(np.asarray(body.outline)[:, 0]))
+    half_body = hull_half_length(body)
     # Put the hull's ends on lattice cell faces (x = j dx), where the carving leaves exactly the cells outside.
     dx = config.sph.dx
     x_b = half_body + round((x_b - half_body) / dx) * dx
@@ -196,6 +200,10 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     probe_values = {"output.probes_x": probes}
     free_config = free_config.with_values(probe_values)
     config = config.with_values(probe_values)
+    # The body-free run; the body's run is built on free_config (the pedal warm start comes before the body).
+    incident_config = free_config
+    if free_width is not None and config.tank.dim == 3:
+        incident_config = free_config.with_values({"tank.width": float(free_width)})
 
     zone = 0.0
     if point.method == "pedal" and relaxation:
@@ -205,8 +213,8 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
 
     def tank_scene(with_body: bool):
         if point.method != "pedal":
-            return build_scene(config if with_body else free_config)
-        scene = start_with_pedal_wave(build_scene(free_config))
+            return build_scene(config if with_body else incident_config)
+        scene = start_with_pedal_wave(build_scene(free_config if with_body else incident_config))
         if with_body:
             scene = attach_body(scene, body_config=config.body)
         if zone > 2 * config.sph.dx:
@@ -283,7 +291,9 @@ def analyse_point(records: dict, figures: dict) -> dict:
              "body_x": x_b, "window_start": t0, "window_end": t1, "particles_free": int(f["particles_free"]),
              "steps_free": int(f["steps_free"]), "wall_seconds_free": float(f["wall_seconds_free"]),
              "returned_fraction": math.nan, "radiated_amplitude": math.nan,
-             "relaxation_half_width": float(f["relaxation_half_width"])}
+             "relaxation_half_width": float(f["relaxation_half_width"]),
+             "surge_amplitude": float(abs(rao.surge)) if rao.surge is not None else math.nan,
+             "surge_phase": float(np.degrees(np.angle(rao.surge))) if rao.surge is not None else math.nan}
     if method == "pedal":
         # Disturbance of the body = body run - body-free run at the same probes; separate it on each side.
         n = min(records["body_time"].size, records["free_time"].size)
@@ -306,16 +316,29 @@ def analyse_point(records: dict, figures: dict) -> dict:
 # -------------------------------------------------------------------------------------------- reference
 
 def reference_points(inputs: dict, omegas, depth: float, incident: str, method: str) -> list:
-    """RAOPoints of the 2D linear reference for a body (``inputs`` from
-    :func:`fsiwave.scenes.body.body_reference_inputs`) at ``omegas`` (rad/s) in ``depth`` (m);
-    ``incident`` "deep" (pedal) or "airy" (paddle); rows named ``method``."""
+    """RAOPoints of the linear reference for a body (``inputs`` from
+    :func:`fsiwave.scenes.body.body_reference_inputs`) at ``omegas`` (rad/s) in ``depth`` (m), rows named
+    ``method``. 2D: ``fsiwave.theory.bem2d.section_rao`` with ``incident`` "deep" (pedal) or "airy"
+    (paddle). 3D: ``fsiwave.theory.bem3d.hull_rao`` (Capytaine) in head seas, ``incident`` "airy" only
+    (the panel solver's incident wave is the finite-depth one)."""
     from fsiwave.analysis.rao import points_from_section
-    from fsiwave.theory.bem2d import section_rao
 
     start = wallclock.perf_counter()
-    dofs = tuple(d for d in inputs["dofs"] if d in ("surge", "heave", "pitch"))
-    res = section_rao(inputs["polygon"], np.asarray(omegas, dtype=float), depth, inputs["mass"], inputs["cog"],
-                      inputs["inertia_pitch"], dofs=dofs, incident=incident)
+    omegas = np.asarray(omegas, dtype=float)
+    if "mesh" in inputs:
+        from fsiwave.theory.bem3d import hull_rao
+
+        if incident != "airy":
+            raise ValueError(f"incident: the 3D reference has the finite-depth (airy) incident wave only, got "
+                             f"{incident!r}")
+        res = hull_rao(inputs["mesh"], omegas, depth, inputs["mass"], inputs["cog"], inputs["inertia"],
+                       dofs=inputs["dofs"], springs=inputs["springs"])
+    else:
+        from fsiwave.theory.bem2d import section_rao
+
+        dofs = tuple(d for d in inputs["dofs"] if d in ("surge", "heave", "pitch"))
+        res = section_rao(inputs["polygon"], omegas, depth, inputs["mass"], inputs["cog"], inputs["inertia_pitch"],
+                          dofs=dofs, incident=incident)
     points = points_from_section(res, method=method, wall_seconds=wallclock.perf_counter() - start)
     # plain floats, so that the CSV holds numbers and not numpy scalar reprs
     return [dataclasses.replace(p, **{f.name: float(getattr(p, f.name)) for f in dataclasses.fields(p)
@@ -354,7 +377,7 @@ def write_outputs(out_dir: Path, rows: list, reference: list, body_length: float
         f.attrs["body_length"] = float(body_length)
     tmp.replace(h5_path)
     png = plot_rao(points, body_length, path=out_dir / "rao.png",
-                   reference_methods=("bem2d", "bem2d-pedal"))
+                   reference_methods=("bem2d", "bem2d-pedal", "bem3d"))
     return {"csv": csv_path, "h5": h5_path, "png": Path(png)}
 
 
@@ -373,8 +396,6 @@ def run(args) -> int:
     base = load_config(text=text, overrides=args.overrides)
     if not base.body.mesh:
         raise ConfigError("body.mesh: an RAO sweep needs a body (set [body] mesh and draft)")
-    if base.tank.dim != 2:
-        raise ConfigError("tank.dim: RAO sweeps are 2D (the linear reference is a 2D section)")
     points = sweep_points(base, args.method)
     workers = args.workers if args.workers is not None else default_workers()
     if workers < 1:
@@ -384,9 +405,16 @@ def run(args) -> int:
     for p in points:
         point_config(base, p, min_wavelengths)
     inputs = body_reference_inputs(build_scene(point_config(base, points[0], min_wavelengths)[0]))
-    # The reference is solved with G at x = 0 (phases refer to the body centre wherever it floats).
-    shift = np.array([float(inputs["cog"][0]), 0.0])
-    inputs["cog"], inputs["polygon"] = inputs["cog"] - shift, inputs["polygon"] - shift
+    # The reference is solved with G at x = 0 (z = 0 in 3D): phases refer to the body centre wherever it floats.
+    three_d = base.tank.dim == 3
+    shift = np.array([float(inputs["cog"][0]), 0.0] + ([float(inputs["cog"][2])] if three_d else []))
+    inputs["cog"] = inputs["cog"] - shift
+    if three_d:
+        inputs["mesh"] = inputs["mesh"].copy().apply_translation(-shift)
+        body_length = float(np.ptp(inputs["mesh"].vertices[:, 0]))
+    else:
+        inputs["polygon"] = inputs["polygon"] - shift
+        body_length = float(np.ptp(inputs["polygon"][:, 0]))
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     results = run_sweep(points, run_rao_point, out_dir, runner_args=(text, tuple(args.overrides),
@@ -394,12 +422,18 @@ def run(args) -> int:
                         workers=workers, scheduler=args.scheduler, progress=not args.quiet)
     rows = [results[p.key] for p in points]
     reference = []
-    for method, incident, name in (("pedal", "deep", "bem2d-pedal"), ("paddle", "airy", "bem2d")):
-        omegas = sorted(r["omega"] for r in rows if r["method"] == method)
-        if omegas:
-            dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 25)
+    # 2D: each wavemaker against its own incident wave; 3D: one Airy-wave reference (Capytaine, optional).
+    groups = ((("pedal", "paddle"), "airy", "bem3d"),) if three_d else \
+        ((("pedal",), "deep", "bem2d-pedal"), (("paddle",), "airy", "bem2d"))
+    for methods, incident, name in groups:
+        omegas = sorted(r["omega"] for r in rows if r["method"] in methods)
+        if not omegas:
+            continue
+        dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 12 if three_d else 25)
+        try:
             reference += reference_points(inputs, np.union1d(dense, omegas), base.tank.depth, incident, name)
-    body_length = float(np.ptp(inputs["polygon"][:, 0]))
+        except ImportError as exc:  # Capytaine is an optional extra: the SPH points stand without it
+            print(f"no 3D linear reference: {exc}", file=sys.stderr)
     paths = write_outputs(out_dir, rows, reference, body_length)
     if not args.quiet:
         for r in rows:

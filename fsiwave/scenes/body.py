@@ -30,8 +30,8 @@ from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import GRAVITY, ConfigError
 from fsiwave.sph.state import FLUID, Particles
 
-__all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scene_body", "body_reference_inputs",
-           "RHO0"]
+__all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scene_body", "hull_half_length",
+           "body_reference_inputs", "RHO0"]
 
 RHO0 = 1000.0
 """Reference density of water (kg/m^3), as in the tank scenes."""
@@ -49,6 +49,13 @@ def scene_body(scene: Scene):
     from fsiwave.bodies import RigidBody
 
     return next((g for g in scene.driven if isinstance(g, RigidBody)), None)
+
+
+def hull_half_length(body) -> float:
+    """Half the hull's extent along the tank (m, body axes): of the section polygon in 2D, of the mesh in 3D."""
+    outline = body.outline
+    points = np.asarray(outline.vertices if hasattr(outline, "vertices") else outline, dtype=float)
+    return 0.5 * float(np.ptp(points[:, 0]))
 
 
 def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
@@ -157,7 +164,7 @@ def add_pedal_relaxation(scene: Scene, half_width: float, sigma_max: float, n_ta
     if centre is None:
         centre = (x_body + 0.5 * length) % length
     if body is not None:
-        half_body = 0.5 * float(np.ptp(np.asarray(body.outline)[:, 0]))
+        half_body = hull_half_length(body)
         if half_width > 0.5 * length - half_body:
             raise ValueError(f"half_width: a zone of ±{half_width:g} m centred {0.5 * length:g} m from the body "
                              f"reaches the hull (half-length {half_body:g} m)")
@@ -181,14 +188,22 @@ def add_pedal_relaxation(scene: Scene, half_width: float, sigma_max: float, n_ta
 
 
 def body_reference_inputs(scene: Scene) -> dict:
-    """The inputs of the 2D linear reference (``fsiwave.theory.bem2d.section_rao``) for a scene's body.
+    """The inputs of the linear reference for a scene's body, in tank axes at rest.
 
-    Returns {"polygon": (n, 2) hull outline in tank axes at rest (m), "mass" (kg/m), "cog" (x, y) (m),
-    "inertia_pitch" (kg·m²/m about G), "dofs": the free DOFs}. Raises ValueError without a 2D body.
+    2D (``fsiwave.theory.bem2d.section_rao``): {"polygon": (n, 2) hull outline (m), "mass" (kg/m),
+    "cog" (x, y) (m), "inertia_pitch" (kg·m²/m about G), "dofs"}. 3D (``fsiwave.theory.bem3d.hull_rao``):
+    {"mesh": the hull (trimesh) at its floating pose (m), "mass" (kg), "cog" (3,) (m), "inertia" (3, 3)
+    (kg·m² about G), "dofs", "springs" ({dof: stiffness})}. Raises ValueError without a body.
     """
     body = scene_body(scene)
-    if body is None or scene.config.tank.dim != 2:
-        raise ValueError("scene: needs a 2D scene with a body")
+    if body is None:
+        raise ValueError("scene: needs a scene with a body")
+    if scene.config.tank.dim == 3:
+        mesh = body.outline.copy()
+        mesh.vertices = body.x + (np.asarray(mesh.vertices) - body._cog_body) @ body.rotation.T
+        return {"mesh": mesh, "mass": float(body.mass), "cog": np.asarray(body.x, dtype=float).copy(),
+                "inertia": np.asarray(body.inertia_tank, dtype=float).copy(), "dofs": tuple(body.dofs),
+                "springs": dict(scene.config.body.spring_stiffness)}
     outline = np.asarray(body.outline, dtype=float)[:, :2]
     placed = body.x[:2] + (outline - body._cog_body[:2]) @ body.rotation[:2, :2].T
     return {"polygon": placed, "mass": float(body.mass),

@@ -129,8 +129,13 @@ def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("sur
     # Capytaine axes, with G above the origin so that the incident crest at t = 0 passes through G
     hull = mesh.copy()
     hull.apply_translation((-cog[0], 0.0, -cog[2]))
-    hull.vertices = hull.vertices @ _TO_CAPYTAINE.T
     hull = hull.subdivide_to_size(panel_size)
+    # A vertex a rounding error off the waterline (an STL's single-precision coordinates, subdivided) leaves
+    # the panel solver's cut at y = 0 a sliver it cannot clip: put vertices within 1e-6 of the hull's
+    # height of the waterline on it.
+    vertices = np.array(hull.vertices, dtype=float)
+    vertices[np.abs(vertices[:, 1]) < 1e-6 * float(np.ptp(vertices[:, 1])), 1] = 0.0
+    hull.vertices = vertices @ _TO_CAPYTAINE.T
     g_c = _TO_CAPYTAINE @ np.array([0.0, cog[1], 0.0])
     immersed = cpt.load_mesh(hull).immersed_part(water_depth=depth)
     body = cpt.FloatingBody(mesh=immersed, lid_mesh=immersed.generate_lid(z=-0.01 * panel_size),
