@@ -319,8 +319,9 @@ def reference_points(inputs: dict, omegas, depth: float, incident: str, method: 
     """RAOPoints of the linear reference for a body (``inputs`` from
     :func:`fsiwave.scenes.body.body_reference_inputs`) at ``omegas`` (rad/s) in ``depth`` (m), rows named
     ``method``. 2D: ``fsiwave.theory.bem2d.section_rao`` with ``incident`` "deep" (pedal) or "airy"
-    (paddle). 3D: ``fsiwave.theory.bem3d.hull_rao`` (Capytaine) in head seas, ``incident`` "airy" only
-    (the panel solver's incident wave is the finite-depth one)."""
+    (paddle). 3D: ``fsiwave.theory.bem3d.hull_rao`` (Capytaine) in head seas with panels a third of the
+    hull's smallest wetted extent (and at most a tenth of the shortest wavelength), ``incident`` "airy"
+    only (the panel solver's incident wave is the finite-depth one)."""
     from fsiwave.analysis.rao import points_from_section
 
     start = wallclock.perf_counter()
@@ -331,8 +332,16 @@ def reference_points(inputs: dict, omegas, depth: float, incident: str, method: 
         if incident != "airy":
             raise ValueError(f"incident: the 3D reference has the finite-depth (airy) incident wave only, got "
                              f"{incident!r}")
-        res = hull_rao(inputs["mesh"], omegas, depth, inputs["mass"], inputs["cog"], inputs["inertia"],
-                       dofs=inputs["dofs"], springs=inputs["springs"])
+        from fsiwave.theory import dispersion_k
+
+        mesh = inputs["mesh"]
+        extent = np.ptp(mesh.vertices, axis=0)
+        shortest = 2 * np.pi / float(dispersion_k(float(np.max(omegas)), depth, G))
+        # Panels a third of the smallest wetted extent: hull_rao's default, a sixth, takes four times the
+        # panels and ten times as long for RAOs within 2.6 % of these on the 0.3 m box (docs/rao.md).
+        panel = min(min(extent[0], extent[2], -float(mesh.bounds[0, 1])) / 3.0, shortest / 10.0)
+        res = hull_rao(mesh, omegas, depth, inputs["mass"], inputs["cog"], inputs["inertia"],
+                       dofs=inputs["dofs"], springs=inputs["springs"], panel_size=panel)
     else:
         from fsiwave.theory.bem2d import section_rao
 
@@ -429,7 +438,7 @@ def run(args) -> int:
         omegas = sorted(r["omega"] for r in rows if r["method"] in methods)
         if not omegas:
             continue
-        dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 12 if three_d else 25)
+        dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 8 if three_d else 25)  # a 3D solve costs more
         try:
             reference += reference_points(inputs, np.union1d(dense, omegas), base.tank.depth, incident, name)
         except ImportError as exc:  # Capytaine is an optional extra: the SPH points stand without it
