@@ -96,6 +96,18 @@ def _wait_for(path, proc, timeout=120.0):
         time.sleep(0.02)
 
 
+def _checkpoint_interval(path, proc, timeout=120.0):
+    """Wall time (s) between two checkpoint writes, waited for from the first: kill delays are scaled by
+    it, so that a fast machine does not finish the run before the kill."""
+    first = path.stat().st_mtime_ns
+    start = time.monotonic()
+    while path.stat().st_mtime_ns == first:
+        assert proc.poll() is None, "the run ended before writing its second checkpoint"
+        assert time.monotonic() - start < timeout, f"no second checkpoint {path} after {timeout} s"
+        time.sleep(0.005)
+    return time.monotonic() - start
+
+
 def _no_visible_partial_output(directory, out):
     """The run file is absent or a complete, readable run file; stray files are only hidden temporaries."""
     if out.exists():
@@ -111,8 +123,10 @@ def test_sigkill_at_a_random_moment_then_restart_matches_the_uninterrupted_run(t
     proc = subprocess.Popen(_tank_command(scene, out), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
         _wait_for(checkpoint, proc)
-        # the kill lands at a random point of the stepping, possibly inside a checkpoint write
-        time.sleep(random.Random(seed).uniform(0.0, 1.0))
+        interval = _checkpoint_interval(checkpoint, proc)
+        # the kill lands at a random point of the stepping, possibly inside a checkpoint write, within the
+        # next four of the run's sixteen checkpoint intervals
+        time.sleep(random.Random(seed).uniform(0.0, 4.0 * interval))
         assert proc.poll() is None, "the run finished before it could be killed: enlarge PERIODS"
         proc.send_signal(signal.SIGKILL)
         proc.wait(timeout=30)
