@@ -99,21 +99,22 @@ def scene_text(dx, width, periods, threads, alpha=0.01, slip="tank"):
                         spring=round(spring, 6), alpha=alpha, slip=slip)
 
 
-def reference(text, omegas, body_only=False):
+def experiment_body(text):
+    """The SPH body of the experiment's scene (its mass, inertia and spring are the reference's)."""
+    return scene_body(build_scene(load_config(text=text).with_values({"wave.wavelength": 1.0, "body.x": 1.0})))
+
+
+def reference(text, omegas):
     """Capytaine's surge/heave/pitch RAOs of the SPH body (mass, G, inertia from its scene) at ``omegas``
-    (rad/s), the 2D section's deep-over-Airy incident-wave ratio of heave and pitch RAO, and the body
-    (only the body with ``body_only``: the first two are None)."""
+    (rad/s) and the 2D section's deep-over-Airy incident-wave ratio of heave and pitch RAO."""
     from fsiwave.theory.bem2d import rectangle, section_rao
     from fsiwave.theory.bem3d import hull_rao
 
-    config = load_config(text=text).with_values({"wave.wavelength": 1.0, "body.x": 1.0})
-    body = scene_body(build_scene(config))
-    if body_only:
-        return None, None, body
+    body = experiment_body(text)
     mass, inertia = float(body.mass), np.asarray(body.inertia_tank, dtype=float)
     y_g = -DRAFT + COG_ABOVE_KEEL
     mesh = box_mesh(LENGTH, BREADTH, HEIGHT).apply_translation((0.0, -DRAFT, 0.0))
-    spring = dict(config.body.spring_stiffness)
+    spring = dict(load_config(text=text).body.spring_stiffness)
     res = hull_rao(mesh, omegas, DEPTH, mass, (0.0, y_g, 0.0), inertia, dofs=("surge", "heave", "pitch"),
                    springs=spring, panel_size=0.025)
     section = rectangle(LENGTH, DRAFT, freeboard=HEIGHT - DRAFT)
@@ -123,7 +124,7 @@ def reference(text, omegas, body_only=False):
         r2 = section_rao(section, omegas, DEPTH, mass_2d, (0.0, y_g), inertia_2d, dofs=("surge", "heave", "pitch"),
                          springs={"surge": spring["surge"] / BREADTH}, incident=incident)
         ratios[incident] = (np.asarray(r2.heave_rao), np.asarray(r2.pitch_rao_per_ka))
-    return res, ratios, body
+    return res, ratios
 
 
 def variant(args):
@@ -142,7 +143,7 @@ def row_reference(text, omegas, counts, width, panel=0.05):
 
     from fsiwave.theory.bem3d import hull_rao
 
-    _, _, body = reference(text, omegas[:1], body_only=True)
+    body = experiment_body(text)
     mass, inertia = float(body.mass), np.asarray(body.inertia_tank, dtype=float)
     spring = load_config(text=text).body.spring_stiffness["surge"]
     one = box_mesh(LENGTH, BREADTH, HEIGHT).apply_translation((0.0, -DRAFT, 0.0))
@@ -240,7 +241,7 @@ def main():
     if not rows:
         return
     omegas = np.array([r["omega"] for r in rows])
-    res, ratios, _ = reference(text, omegas)
+    res, ratios = reference(text, omegas)
     table = []
     for i, r in enumerate(rows):
         ref_heave, ref_pitch = float(res.heave_rao[i]), float(res.pitch_rao_per_ka[i])

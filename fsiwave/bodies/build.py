@@ -333,6 +333,18 @@ def _solid_inertia(mesh: trimesh.Trimesh, mass, cog):
     return about_centroid + mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
 
 
+def placed_outline(body: RigidBody) -> np.ndarray:
+    """The body's outline points (``body.outline``: the section polygon in 2D, the mesh's vertices in 3D)
+    at its current pose, in tank axes (m): (n, 2) in 2D, (n, 3) in 3D. Raises ValueError without one."""
+    outline = getattr(body, "outline", None)
+    if outline is None:
+        raise ValueError("body: has no outline (build it with body_from_config)")
+    cog, rotation = body._cog_body, body.rotation
+    if body.dim == 2:
+        return body.x[:2] + (np.asarray(outline, dtype=float)[:, :2] - cog[:2]) @ rotation[:2, :2].T
+    return body.x + (np.asarray(outline.vertices, dtype=float) - cog) @ rotation.T
+
+
 def outside_body(body: RigidBody, points, clearance: float = 0.0) -> np.ndarray:
     """Boolean mask of the ``points`` (m, dim) that lie outside the body's hull by at least ``clearance`` (m).
 
@@ -346,18 +358,12 @@ def outside_body(body: RigidBody, points, clearance: float = 0.0) -> np.ndarray:
     points = np.asarray(points, dtype=float)
     if points.ndim != 2 or points.shape[1] != body.dim:
         raise ValueError(f"points: expected shape (m, {body.dim}), got {points.shape}")
-    outline = getattr(body, "outline", None)
-    if outline is None:
-        raise ValueError("body: has no outline (build it with body_from_config)")
-    rotation = body.rotation
-    cog = body._cog_body
+    placed = placed_outline(body)
     if body.dim == 2:
-        placed = body.x[:2] + (np.asarray(outline) - cog[:2]) @ rotation[:2, :2].T
         inside = _point_in_polygon(points, placed)
         near = _distance_to_polyline(points, placed) < clearance if clearance > 0 else np.zeros(len(points), bool)
         return ~inside & ~near
-    vertices = body.x + (np.asarray(outline.vertices) - cog) @ rotation.T
-    triangles = vertices[np.asarray(outline.faces)]
+    triangles = placed[np.asarray(body.outline.faces)]
     inside = winding_number(points, triangles) > 0.5
     if clearance > 0:
         from scipy.spatial import cKDTree

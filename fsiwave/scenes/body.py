@@ -195,18 +195,18 @@ def body_reference_inputs(scene: Scene) -> dict:
     {"mesh": the hull (trimesh) at its floating pose (m), "mass" (kg), "cog" (3,) (m), "inertia" (3, 3)
     (kg·m² about G), "dofs", "springs" ({dof: stiffness})}. Raises ValueError without a body.
     """
+    from fsiwave.bodies import placed_outline
+
     body = scene_body(scene)
     if body is None:
         raise ValueError("scene: needs a scene with a body")
     if scene.config.tank.dim == 3:
         mesh = body.outline.copy()
-        mesh.vertices = body.x + (np.asarray(mesh.vertices) - body._cog_body) @ body.rotation.T
+        mesh.vertices = placed_outline(body)
         return {"mesh": mesh, "mass": float(body.mass), "cog": np.asarray(body.x, dtype=float).copy(),
                 "inertia": np.asarray(body.inertia_tank, dtype=float).copy(), "dofs": tuple(body.dofs),
                 "springs": dict(scene.config.body.spring_stiffness)}
-    outline = np.asarray(body.outline, dtype=float)[:, :2]
-    placed = body.x[:2] + (outline - body._cog_body[:2]) @ body.rotation[:2, :2].T
-    return {"polygon": placed, "mass": float(body.mass),
+    return {"polygon": placed_outline(body), "mass": float(body.mass),
             "cog": np.asarray(body.x[:2], dtype=float).copy(), "inertia_pitch": float(body.inertia_tank[2, 2]),
             "dofs": tuple(body.dofs)}
 
