@@ -14,11 +14,14 @@ after the release. Writes results/body_equilibrium_3d.json (``_dx<DX>`` for anot
 faces lie halfway between fluid nodes (1.0 x 0.52 m at dx = 20 mm).
 ``--compact``: a 0.64 x 0.4 m tank 0.24 m deep (half a box length of water beside each end, half a box width
 beside each side, 7 spacings under the keel at dx = 20 mm; names end ``_compact``), a third of the
-particles, for the 20 s run; ``periods`` are then periods of the 0.64 m wave (0.646 s).
+particles, for the 20 s run; ``periods`` are then periods of the 0.64 m wave (0.646 s). ``--tight``: a
+0.4 x 0.28 m tank 0.16 m deep (40 mm of water beside every face, 60 mm under the keel: one kernel support
+at dx = 10 mm; names end ``_tight``), a third of the compact tank's particles, for a 20 s run at dx = 10 mm;
+``periods`` of the 0.4 m wave (0.506 s).
 The summary also gives the heave beside the water's own mean level (``level_relative``), which rises as
 the fluid's rest lattice settles at h = 2 dx.
 Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release [shifting]]]]] [--sampling S]
-[--compact]``; ``... analyse NAME`` adds the level-relative heave to results/NAME.json from its run file.
+[--compact | --tight]``; ``... analyse NAME`` adds the level-relative heave to results/NAME.json from its run file.
 ``--cog-offset X Z`` moves G by X m along the box and Z m across it (names get ``_cog<X>_<Z>``): the box then
 floats trimmed and heeled at the equilibrium the hydrostatics solve for, no longer symmetric, and roll and
 pitch are measured from that attitude (a level box in these tanks keeps them by symmetry).
@@ -93,9 +96,9 @@ NATURAL_PERIOD = 0.8249
 (experiments/bem3d_reference.py, results/bem3d_box.csv), s."""
 
 
-def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
-    """(length, width, depth) m of the tank: with the lattice sampling, about 1.0 x 0.5 m (0.64 x 0.4 m
-    ``compact``) with the box's faces halfway between fluid lattice nodes (a whole number of spacings from
+def tank_size(dx: float, sampling: str, tank: str = "default") -> tuple:
+    """(length, width, depth) m of the tank: with the lattice sampling, about 1.0 x 0.5 m (``tank`` =
+    "compact": 0.64 x 0.4 m; "tight": 0.4 x 0.28 m, 0.16 m deep) with the box's faces halfway between fluid lattice nodes (a whole number of spacings from
     the tank's edges) where the box's side is a whole number of spacings, as in 2D; the surface-sampled runs
     kept the 1.0 x 0.5 m tank."""
     def aligned(side, margin):  # a whole number of spacings of fluid beside a side that is one too
@@ -104,18 +107,20 @@ def tank_size(dx: float, sampling: str, compact: bool = False) -> tuple:
 
     if sampling == "surface":
         return 1.0, 0.5, 0.3
-    if compact:
+    if tank == "tight":
+        return aligned(0.32, 0.04), aligned(0.2, 0.04), 0.16
+    if tank == "compact":
         return aligned(0.32, 0.16), aligned(0.2, 0.1), 0.24
     return aligned(0.32, 0.34), aligned(0.2, 0.15), 0.3
 
 
-def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", compact=False, decay=False,
+def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", tank="default", decay=False,
                cog_offset=(0.0, 0.0)):
     """The scene of the run: the equilibrium tank, or (``decay``) the heave decay basin."""
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
-    length, width, depth = DECAY_TANK if decay else tank_size(dx, sampling, compact)
+    length, width, depth = DECAY_TANK if decay else tank_size(dx, sampling, tank)
     return SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads, release=release,
                         shifting=shifting, sampling=sampling, length=round(length, 9), width=round(width, 9),
                         depth=depth, probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
@@ -126,14 +131,14 @@ def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattic
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice", compact: bool = False, cog_offset=(0.0, 0.0)):
-    text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, compact,
+         sampling: str = "lattice", tank: str = "default", cog_offset=(0.0, 0.0)):
+    text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, tank,
                                               cog_offset=cog_offset)
     scene = build_scene(load_config(text=text))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     name += "_lattice" if sampling == "lattice" else ""
-    name += "_compact" if compact else ""
+    name += "" if tank == "default" else f"_{tank}"
     name += f"_cog{cog_offset[0]:g}_{cog_offset[1]:g}" if any(cog_offset) else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
@@ -250,9 +255,11 @@ if __name__ == "__main__":
     if args[:1] == ["decay"]:  # decay [dx [threads [duration]]]
         decay(*(float(a) if i != 1 else int(a) for i, a in enumerate(args[1:])))
         sys.exit()
-    compact = "--compact" in args
-    if compact:
-        args.remove("--compact")
+    tank = "default"
+    for option in ("--compact", "--tight"):
+        if option in args:
+            args.remove(option)
+            tank = option[2:]
     cog_offset = (0.0, 0.0)
     if "--cog-offset" in args:
         k = args.index("--cog-offset")
@@ -265,4 +272,4 @@ if __name__ == "__main__":
         del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0, sampling, compact, cog_offset)
+         float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset)

@@ -295,3 +295,50 @@ def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
     assert fig["wavelength"] == pytest.approx(1.8) and fig["body_x"] == pytest.approx(0.5 * 3 * 1.8)
     long_tank, _ = point_config(base.with_values({"tank.length": 9.0}), point, RELAXED_MIN_WAVELENGTHS)
     assert long_tank.tank.length == pytest.approx(5 * 1.8)  # tank.length still sets the minimum above that
+
+
+def test_sweep_base_needs_no_wave_of_its_own_but_its_other_keys_are_checked(tmp_path, monkeypatch, capsys):
+    """Every sweep point sets its own tank length, wavelength, body position and probes, so a sweep file
+    whose wave does not fit its tank (1.7 m in 1.8 m), with a probe and the body beyond the tank's end, runs;
+    a bad key no point sets (sph.dx) is still refused before any run, and so is a point whose fit window
+    would start inside the ramp, each with exit code 2 and the key named."""
+    import fsiwave.commands.rao as rao_command
+    from fsiwave.cli import main
+
+    calls = []
+    monkeypatch.setattr(rao_command, "run_rao_point", lambda point, *a, **k: calls.append(point) or _fake_point(point, ""))
+    loose = REDUCED.replace("wavelength = 1.8", "wavelength = 1.7").replace(
+        "fit_periods = 3.0", "fit_periods = 3.0\nprobes_x = [2.5]").replace("draft = 0.08", "draft = 0.08\nx = 2.0")
+    with pytest.raises(ConfigError, match="tank.length"):
+        load_config(text=loose)
+    assert load_config(text=loose, sweep_base=True).wave.wavelength == 1.7
+    scene = tmp_path / "loose.toml"
+    scene.write_text(loose)
+    assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "a"), "--quiet", "--workers", "1"]) == 0
+    assert len(calls) == 1
+    for bad, key in ((loose.replace("dx = 0.025", "dx = -0.025"), "sph.dx"),
+                     (loose.replace("ramp_periods = 1.0", "ramp_periods = 4.5"), "output.fit_periods")):
+        scene.write_text(bad)
+        assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "b"), "--quiet", "--workers", "1"]) == 2
+        assert key in capsys.readouterr().err
+    assert len(calls) == 1 and not (tmp_path / "b" / "rao.csv").exists()
+
+
+def test_pedal_probes_beyond_the_tank_end_are_measured_at_their_periodic_image():
+    """At λ = 0.9 m in a one-wavelength tank the outer separation probes of a 0.3 m hull lie beyond both
+    ends; they are measured at x mod L (inside the tank, where the config accepts them) and analysed at
+    their unwrapped positions, λ_r/4 apart on each side."""
+    from fsiwave.commands.rao import point_probes
+    from fsiwave.theory import dispersion_k
+
+    length, x_b = 0.9, 0.45
+    k_r = float(dispersion_k(math.sqrt(9.81 * 2 * math.pi / length), 0.2, 9.81))
+    measured, unwrapped = point_probes("pedal", x_b, 0.15, k_r, 0.2, length)
+    assert unwrapped[0] == measured[0] == x_b and unwrapped[1] < 0 < length < unwrapped[4]
+    assert all(0 <= x < length for x in measured)
+    assert np.allclose(np.subtract(unwrapped, measured) / length, np.round(np.subtract(unwrapped, measured) / length))
+    assert unwrapped[2] - unwrapped[1] == pytest.approx(0.5 * math.pi / k_r)
+    assert unwrapped[4] - unwrapped[3] == pytest.approx(0.5 * math.pi / k_r)
+    base = load_config(text=REDUCED)
+    assert list(base.with_values({"output.probes_x": measured}).output.probes_x) == pytest.approx(measured)
+    assert point_probes("paddle", 3.0, 0.15, k_r, 0.2, 9.0) == ([3.0], [3.0])

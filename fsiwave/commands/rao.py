@@ -136,13 +136,20 @@ def point_config(base, point, min_wavelengths: int = 1):
                     "tank_length": config.tank.length}
 
 
-def _separation_probes(x_b, half_body, k_r, depth):
-    """Two probe pairs (m) on each side of the body, beyond its evanescent near field, spaced λ_r/4."""
+def point_probes(method: str, x_b: float, half_body: float, k_r: float, depth: float, length: float):
+    """The wave probes of an RAO point: (measured, unwrapped) x positions (m). Probe 0 is at the body
+    centre ``x_b``; a pedal point adds two pairs, one on each side of the hull (half length ``half_body``)
+    beyond its evanescent near field (depth/2 from its ends), each pair λ_r/4 apart (``k_r``: the radiated
+    wave's wavenumber, rad/m). The pedal tank is periodic, so a probe beyond an end of the tank (``length``)
+    is measured at its image inside it (x mod length), while the separation of the waves about the body
+    uses the unwrapped positions, on which they are continuous."""
+    probes = [x_b]
+    if method != "pedal":
+        return probes, probes
     lam_r = 2 * math.pi / k_r
     first = half_body + 0.5 * depth
-    left = [x_b - first - 0.25 * lam_r, x_b - first]
-    right = [x_b + first, x_b + first + 0.25 * lam_r]
-    return left + right
+    probes += [x_b - first - 0.25 * lam_r, x_b - first, x_b + first, x_b + first + 0.25 * lam_r]
+    return [x % length for x in probes], probes
 
 
 def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> bool:
@@ -179,7 +186,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     from fsiwave.simulation import Simulation
     from fsiwave.theory import dispersion_k
 
-    base = load_config(text=config_text, overrides=overrides)
+    base = load_config(text=config_text, overrides=overrides, sweep_base=True)
     config, fig = point_config(base, point, RELAXED_MIN_WAVELENGTHS if relaxation else 1)
     omega, k, x_b = fig["omega"], fig["k"], fig["body_x"]
     h, length = config.tank.depth, config.tank.length
@@ -194,10 +201,8 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     fig["body_x"] = x_b
     free_config = config.replace(body=BodyConfig())
     k_r = float(dispersion_k(omega, h, G))
-    probes = [x_b]
-    if point.method == "pedal":
-        probes += _separation_probes(x_b, half_body, k_r, h)
-    probe_values = {"output.probes_x": probes}
+    measured, probes = point_probes(point.method, x_b, half_body, k_r, h, length)
+    probe_values = {"output.probes_x": measured}
     free_config = free_config.with_values(probe_values)
     config = config.with_values(probe_values)
     # The body-free run; the body's run is built on free_config (the pedal warm start comes before the body).
@@ -402,7 +407,7 @@ def run(args) -> int:
         text = path.read_text()
     except FileNotFoundError:
         raise ConfigError(f"--config: file {str(path)!r} not found") from None
-    base = load_config(text=text, overrides=args.overrides)
+    base = load_config(text=text, overrides=args.overrides, sweep_base=True)
     if not base.body.mesh:
         raise ConfigError("body.mesh: an RAO sweep needs a body (set [body] mesh and draft)")
     points = sweep_points(base, args.method)

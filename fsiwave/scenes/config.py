@@ -335,20 +335,23 @@ def parse_set(assignment: str) -> tuple[str, str, object]:
     return section, key, value
 
 
-def apply_overrides(config: Config, assignments) -> Config:
-    """Apply ``section.key=value`` overrides in order on top of ``config``; the result is validated."""
+def apply_overrides(config: Config, assignments, validate_result: bool = True) -> Config:
+    """Apply ``section.key=value`` overrides in order on top of ``config``; the result is validated
+    unless ``validate_result`` is False."""
     data: dict = {}
     for assignment in assignments or ():
         section, key, value = parse_set(assignment)
         data.setdefault(section, {})[key] = value
-    return config_from_dict(data, base=config)
+    return config_from_dict(data, base=config, validate_result=validate_result)
 
 
-def load_config(source: str | Path | None = None, overrides=(), text: str | None = None) -> Config:
+def load_config(source: str | Path | None = None, overrides=(), text: str | None = None,
+                sweep_base: bool = False) -> Config:
     """Load a scene from a TOML file path (or TOML ``text``), apply ``--set`` overrides, validate.
 
-    ``source`` None and ``text`` None give the defaults. Raises ConfigError for a missing file,
-    invalid TOML, unknown keys or bad values.
+    ``source`` None and ``text`` None give the defaults. ``sweep_base``: the file is the base of an RAO
+    sweep, validated with :func:`validate`'s ``sweep_base`` (the keys every point sets are checked on each
+    point instead). Raises ConfigError for a missing file, invalid TOML, unknown keys or bad values.
     """
     if text is None and source is not None:
         path = Path(source)
@@ -361,7 +364,7 @@ def load_config(source: str | Path | None = None, overrides=(), text: str | None
     data = parse_toml(text) if text else {}
     # Overrides apply to the file before validation so that a --set can repair a file's inconsistency.
     config = config_from_dict(data, validate_result=False)
-    return apply_overrides(config, overrides)
+    return validate(apply_overrides(config, overrides, validate_result=False), sweep_base=sweep_base)
 
 
 # -------------------------------------------------------------------------------------------- validation
@@ -396,10 +399,13 @@ def _choices(config: Config):
                 raise ConfigError(f"{section}.{f.name}: must be one of {allowed}, got {value!r}")
 
 
-def validate(config: Config) -> Config:
+def validate(config: Config, sweep_base: bool = False) -> Config:
     """Check every value and every cross-key rule of a scene; return it unchanged or raise ConfigError.
 
-    This is the one place where the rules live (they are listed in ``docs/tank.md``).
+    This is the one place where the rules live (they are listed in ``docs/tank.md``). ``sweep_base``:
+    the scene is the base of an RAO sweep, whose every point sets its own tank kind and length, wave,
+    body position, probes and run length (``fsiwave.commands.rao.point_config``); the rules that tie
+    those keys together are then left to each point's own validation, and the rest are checked here.
     """
     _choices(config)
     tank, wave, sph, run, out = config.tank, config.wave, config.sph, config.run, config.output
@@ -416,11 +422,11 @@ def validate(config: Config) -> Config:
     _need(sph.alpha <= 1.0, "sph.alpha", f"must be <= 1, got {sph.alpha:g}")
 
     # Resolution: too few particles per wavelength or over the depth cannot carry a wave at all.
-    _need(wave.wavelength >= 4 * sph.dx, "wave.wavelength",
+    _need(sweep_base or wave.wavelength >= 4 * sph.dx, "wave.wavelength",
           f"must be >= 4 sph.dx = {4 * sph.dx:g} m to be resolved, got {wave.wavelength:g}")
     _need(tank.depth >= 4 * sph.dx, "tank.depth", f"must be >= 4 sph.dx = {4 * sph.dx:g} m, got {tank.depth:g}")
     _need(tank.length >= 4 * sph.dx, "tank.length", f"must be >= 4 sph.dx = {4 * sph.dx:g} m, got {tank.length:g}")
-    _need(wave.amplitude < tank.depth, "wave.amplitude",
+    _need(sweep_base or wave.amplitude < tank.depth, "wave.amplitude",
           f"must be smaller than tank.depth = {tank.depth:g} m, got {wave.amplitude:g}")
     for key, size in (("tank.depth", tank.depth), ("tank.width", tank.width if tank.dim == 3 else 0.0)):
         n_dx = size / sph.dx
@@ -435,10 +441,10 @@ def validate(config: Config) -> Config:
     k = 2 * math.pi / wave.wavelength
     limit = BREAKING_STEEPNESS * math.tanh(k * tank.depth)
     steepness = 2 * wave.amplitude / wave.wavelength
-    _need(steepness <= limit, "wave.amplitude",
+    _need(sweep_base or steepness <= limit, "wave.amplitude",
           f"wave height 2a/λ = {steepness:.4g} exceeds the breaking limit 0.14 tanh(kh) = {limit:.4g}")
 
-    if tank.kind == "pedal":
+    if tank.kind == "pedal" and not sweep_base:
         # Periodic tank: the bottom phase k x must be continuous across x = L.
         ratio = tank.length / wave.wavelength
         _need(ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) <= 1e-6 * max(1.0, ratio), "tank.length",
@@ -447,31 +453,32 @@ def validate(config: Config) -> Config:
         _need(abs(n_dx - round(n_dx)) <= 1e-6 * max(1.0, n_dx), "sph.dx",
               f"the periodic length {tank.length:g} m must be an integer number of spacings, "
               f"length / dx = {n_dx:.6g}")
-        _need(wave.pedal_diameter < tank.depth, "wave.pedal_diameter",
-              f"must be smaller than tank.depth = {tank.depth:g} m, got {wave.pedal_diameter:g}")
         if wave.bottom == "segments":
             plate = wave.wavelength / wave.segments
             _need(plate >= 2 * sph.dx, "wave.segments",
                   f"plates of λ/segments = {plate:.4g} m must be at least 2 sph.dx = {2 * sph.dx:g} m long")
+    if tank.kind == "pedal":
+        _need(wave.pedal_diameter < tank.depth, "wave.pedal_diameter",
+              f"must be smaller than tank.depth = {tank.depth:g} m, got {wave.pedal_diameter:g}")
     else:
         beach_length = config.beach.length or wave.wavelength
-        _need(beach_length < tank.length, "beach.length",
+        _need(sweep_base or beach_length < tank.length, "beach.length",
               f"the absorber ({beach_length:g} m) must be shorter than tank.length = {tank.length:g} m")
         _need(config.paddle.hinge_height < tank.depth, "paddle.hinge_height",
               f"must be below the still-water level (< tank.depth = {tank.depth:g} m), got {config.paddle.hinge_height:g}")
 
-    for i, x in enumerate(out.probes_x):
+    for i, x in enumerate(() if sweep_base else out.probes_x):
         _need(0.0 <= x <= tank.length, f"output.probes_x[{i}]",
               f"probe at x = {x:g} m is outside the tank [0, {tank.length:g}]")
-    _need(out.profile_x < 0 or out.profile_x <= tank.length, "output.profile_x",
+    _need(sweep_base or out.profile_x < 0 or out.profile_x <= tank.length, "output.profile_x",
           f"column at x = {out.profile_x:g} m is outside the tank [0, {tank.length:g}]")
-    _need(out.probes_x != () or out.profile_x >= 0 or tank.kind != "pedal", "output.probes_x",
+    _need(sweep_base or out.probes_x != () or out.profile_x >= 0 or tank.kind != "pedal", "output.probes_x",
           "at least one probe is needed to measure the wave")
-    _need(wave.start == "rest" or tank.kind == "pedal", "wave.start",
+    _need(sweep_base or wave.start == "rest" or tank.kind == "pedal", "wave.start",
           f"'steady' is only defined for the pedal tank, not tank.kind = {tank.kind!r}")
     # A steady pedal start has no ramp (the bottom starts on its orbit), so any window is after it.
     ramp_end = 0.0 if (tank.kind == "pedal" and wave.start == "steady") else wave.ramp_periods
-    _need(run.periods - out.fit_periods >= ramp_end - 1e-9, "output.fit_periods",
+    _need(sweep_base or run.periods - out.fit_periods >= ramp_end - 1e-9, "output.fit_periods",
           f"the fit window (last {out.fit_periods:g} periods) must start after the ramp "
           f"({wave.ramp_periods:g} periods) within run.periods = {run.periods:g}")
     _need(out.fit_periods >= 1, "output.fit_periods", f"must be >= 1 period, got {out.fit_periods:g}")
@@ -490,7 +497,7 @@ def validate(config: Config) -> Config:
           f"must be empty or hold tank.dim = {tank.dim} coordinates, got {len(body.cog)}")
     if body.mesh:
         _need(body.draft > 0, "body.draft", "must be > 0 when a body mesh is given")
-        _need(0.0 <= body.x <= tank.length, "body.x", f"body at x = {body.x:g} m is outside the tank [0, {tank.length:g}]")
+        _need(sweep_base or 0.0 <= body.x <= tank.length, "body.x", f"body at x = {body.x:g} m is outside the tank [0, {tank.length:g}]")
         _need(abs(body.heave_offset) < tank.depth, "body.heave_offset",
               f"must be smaller than tank.depth = {tank.depth:g} m in size, got {body.heave_offset:g}")
 
