@@ -16,14 +16,15 @@ phase differences, incident amplitude against target, the pedal tank's returned 
 Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAME: h2, h2_dx01, h2_alpha002,
 h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4, h2_freeslip_alpha002_L4_ka024,
 h2_freeslip_alpha002_L4_ka024_fixedbed, h2_freeslip_alpha002_L4_ka012_fixedbed_long,
-h2_freeslip_alpha002_L4_ka024_fixedbed_long) (``--run`` computes
+h2_freeslip_alpha002_L4_ka024_fixedbed_long, h2_freeslip_alpha002_L4_ka024_fixedbed_calibrated) (``--run`` computes
 missing points, with 2 local workers or ``RAO_WORKERS``; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
 only; ``h2_freeslip_alpha002`` with α = 0.002 too; ``..._L4`` in a pedal tank of at least 4 m instead of
 2 m; ``..._L4_ka024`` at half the steepness, ka = 0.024; ``..._fixedbed`` that on the fixed bed lattice, the
 default since ``wave.bed_lattice`` exists: every other variant ran on the material lattice; ``..._long``: the
-pitch resonance at ka = 0.012 and 0.024 over 12 periods) and writes
+pitch resonance at ka = 0.012 and 0.024 over 12 periods; ``..._calibrated``: the fixed-bed sweep with
+``sweep.calibrate``, the body-free run repeated at the amplitude that meets the target) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -68,6 +69,9 @@ VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_long"] = VARIANTS["h2_freeslip_
     "sweep.steepness=0.00375"] + LONG_WINDOW + ["sweep.wavelengths=[1.05, 1.2, 1.35]"]
 VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_long"] = VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][:-1] + \
     LONG_WINDOW + ["sweep.wavelengths=[1.2]"]
+# The same sweep with the wavemaker calibrated on its body-free wave (sweep.calibrate).
+VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_calibrated"] = VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][:-1] + [
+    "sweep.calibrate=true", VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][-1]]
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
@@ -80,7 +84,10 @@ VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", 
                   "h2_freeslip_alpha002_L4_ka012_fixedbed_long": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, "
                                                                  "tank ≥ 4 m, ka = 0.012, fixed bed, 12 periods",
                   "h2_freeslip_alpha002_L4_ka024_fixedbed_long": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, "
-                                                                 "tank ≥ 4 m, ka = 0.024, fixed bed, 12 periods"}
+                                                                 "tank ≥ 4 m, ka = 0.024, fixed bed, 12 periods",
+                  "h2_freeslip_alpha002_L4_ka024_fixedbed_calibrated": "dx = 0.02 m, h = 2 dx, free-slip hull, "
+                                                                       "α = 0.002, tank ≥ 4 m, ka = 0.024, fixed bed, "
+                                                                       "calibrated wavemaker"}
 
 
 def use_variant(name: str):

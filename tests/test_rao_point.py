@@ -207,6 +207,23 @@ def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
     assert 0 < row["incident_amplitude"] < 0.1 and math.isfinite(row["returned_fraction"])
 
 
+def test_calibrated_pedal_point_meets_its_incident_target():
+    """``sweep.calibrate``: the body-free run is repeated with the amplitude scaled by target / measured.
+    The reduced tank (one wavelength, no relaxation zone, 3 particles over the draft) overshoots its target
+    by about 20 % uncalibrated (gain 0.83); calibrated, the incident wave at the body must be within the 3 %
+    the pedal tank is asked for (the residual is the tank's departure from linearity: a beat with the free
+    mode in the short fit window), and the RAO, normalised by the measured wave, stays within the reduced
+    point's 20 % of the periodic-tank reference (test above; 0.96 against 0.95 uncalibrated)."""
+    from fsiwave.commands.rao import run_rao_point
+    from fsiwave.sweep import SweepPoint
+
+    text = REDUCED.replace("steepness = 0.015", "steepness = 0.015\ncalibrate = true")
+    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), text, relaxation=False)
+    assert row["calibration_gain"] < 0.9  # the uncalibrated wave was more than 10 % high: there was work to do
+    assert abs(row["incident_error"]) < 0.03
+    assert row["incident_amplitude"] == pytest.approx(0.5 * 0.015 * 1.8, rel=0.03)  # a = H/2, H = steepness λ
+
+
 def test_rao_command_bad_input_exits_2_naming_the_key(tmp_path, capsys):
     from fsiwave.cli import main
 

@@ -177,11 +177,15 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
     (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
     ``tank_length``, ``body_x`` (m), ``surge_amplitude`` (|x|/a, -) and ``surge_phase`` (deg; NaN with surge
-    held), ``wall_seconds_free`` (s) and ``particles_free``/``steps_free`` of the body-free run.
+    held), ``wall_seconds_free`` (s, both body-free runs when calibrated) and ``particles_free``/``steps_free``
+    of the body-free run, ``calibration_gain`` (target / measured of the first body-free run with
+    ``sweep.calibrate``, by which the wave amplitude of the second body-free run and the body run is
+    scaled; 1 without).
     """
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import (add_pedal_relaxation, attach_body, hull_half_length, scene_body,
                                      start_with_pedal_wave)
+    from fsiwave.analysis.rao import incident_from_probe
     from fsiwave.scenes.config import BodyConfig, load_config
     from fsiwave.simulation import Simulation
     from fsiwave.theory import dispersion_k
@@ -229,6 +233,17 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     start = wallclock.perf_counter()
     free_scene = tank_scene(False)
     free = Simulation(free_scene, write=False, progress=False).run()
+    target = float(free_scene.theory_amplitude)
+    gain = 1.0
+    if point.method == "pedal" and base.sweep.calibrate:
+        # A linear tank: the wave at the body scales with the forcing, so one rescaled run meets the target.
+        measured, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G, t_start=t0,
+                                          t_end=t1, k=k)
+        gain = float(target / abs(measured))
+        scaled = {"wave.amplitude": gain * config.wave.amplitude}
+        config, free_config = config.with_values(scaled), free_config.with_values(scaled)
+        incident_config = incident_config.with_values(scaled)
+        free = Simulation(tank_scene(False), write=False, progress=False).run()
     wall_free = wallclock.perf_counter() - start
 
     scene = tank_scene(True)
@@ -247,7 +262,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
                "motion_time": grid, "motion": resample(motion), "fluid_force": resample(record["fluid_force"]),
                "fluid_moment": resample(record["fluid_moment"]), "probes_x": np.asarray(probes)}
     figures = {"method": point.method, "omega": omega, "k": k, "depth": h, "body_x": x_b, "window_start": t0,
-               "window_end": t1, "k_radiated": k_r, "incident_target": float(free_scene.theory_amplitude),
+               "window_end": t1, "k_radiated": k_r, "incident_target": target, "calibration_gain": gain,
                "particles": int(result.particles), "steps": int(result.steps), "wall_seconds": wall,
                "particles_free": int(free.particles), "steps_free": int(free.steps), "wall_seconds_free": wall_free,
                "tank_length": length, "relaxation_half_width": zone}
@@ -297,6 +312,7 @@ def analyse_point(records: dict, figures: dict) -> dict:
              "steps_free": int(f["steps_free"]), "wall_seconds_free": float(f["wall_seconds_free"]),
              "returned_fraction": math.nan, "radiated_amplitude": math.nan,
              "relaxation_half_width": float(f["relaxation_half_width"]),
+             "calibration_gain": float(f.get("calibration_gain", 1.0)),
              "surge_amplitude": float(abs(rao.surge)) if rao.surge is not None else math.nan,
              "surge_phase": float(np.degrees(np.angle(rao.surge))) if rao.surge is not None else math.nan}
     if method == "pedal":

@@ -189,6 +189,9 @@ class SweepConfig:
     wavelengths: list = _key([], "wavelengths to sweep (m)", kind=float)
     method: str = _key("pedal", "wavemaker of the sweep runs: pedal, paddle or both", choices=("pedal", "paddle", "both"))
     steepness: float = _key(0.05, "wave steepness H/λ of every sweep run")
+    calibrate: bool = _key(False, "pedal points: run the body-free tank twice, the second time with the wave "
+                                  "amplitude scaled by target / measured at the body, so the incident wave meets "
+                                  "its target (a wavemaker calibrated on its own measured wave)")
 
 
 @dataclass(frozen=True)
