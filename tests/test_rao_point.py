@@ -221,6 +221,7 @@ def test_calibrated_pedal_point_meets_its_incident_target():
     row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), text, relaxation=False)
     assert row["calibration_gain"] < 0.9  # the uncalibrated wave was more than 10 % high: there was work to do
     assert abs(row["incident_error"]) < 0.03
+    assert row["steps_free"] > 1.8 * row["steps"]  # both body-free runs are counted in the point's cost
     assert row["incident_amplitude"] == pytest.approx(0.5 * 0.015 * 1.8, rel=0.03)  # a = H/2, H = steepness λ
 
 

@@ -177,8 +177,8 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
     (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
     ``tank_length``, ``body_x`` (m), ``surge_amplitude`` (|x|/a, -) and ``surge_phase`` (deg; NaN with surge
-    held), ``wall_seconds_free`` (s, both body-free runs when calibrated) and ``particles_free``/``steps_free``
-    of the body-free run, ``calibration_gain`` (target / measured of the first body-free run with
+    held), ``particles_free`` of the body-free run, ``steps_free`` and ``wall_seconds_free`` (s) of the
+    body-free runs (both when calibrated), ``calibration_gain`` (target / measured of the first body-free run with
     ``sweep.calibrate``, by which the wave amplitude of the second body-free run and the body run is
     scaled; 1 without).
     """
@@ -186,7 +186,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     from fsiwave.scenes.body import (add_pedal_relaxation, attach_body, hull_half_length, scene_body,
                                      start_with_pedal_wave)
     from fsiwave.analysis.rao import incident_from_probe
-    from fsiwave.scenes.config import BodyConfig, load_config
+    from fsiwave.scenes.config import BodyConfig, ConfigError, load_config
     from fsiwave.simulation import Simulation
     from fsiwave.theory import dispersion_k
 
@@ -234,16 +234,20 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     free_scene = tank_scene(False)
     free = Simulation(free_scene, write=False, progress=False).run()
     target = float(free_scene.theory_amplitude)
-    gain = 1.0
+    gain, steps_free = 1.0, free.steps
     if point.method == "pedal" and base.sweep.calibrate:
         # A linear tank: the wave at the body scales with the forcing, so one rescaled run meets the target.
         measured, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G, t_start=t0,
                                           t_end=t1, k=k)
-        gain = float(target / abs(measured))
+        gain = float(target / abs(measured)) if abs(measured) > 0 else math.inf
+        if not 0.5 <= gain <= 2.0:  # a wave that far off is a tank problem, not a gain to correct
+            raise ConfigError(f"sweep.calibrate: the body-free wave at the body is {abs(measured):.4g} m against "
+                              f"its target {target:.4g} m at λ = {fig['wavelength']:.4g} m, too far off to calibrate")
         scaled = {"wave.amplitude": gain * config.wave.amplitude}
         config, free_config = config.with_values(scaled), free_config.with_values(scaled)
         incident_config = incident_config.with_values(scaled)
         free = Simulation(tank_scene(False), write=False, progress=False).run()
+        steps_free += free.steps
     wall_free = wallclock.perf_counter() - start
 
     scene = tank_scene(True)
@@ -264,7 +268,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     figures = {"method": point.method, "omega": omega, "k": k, "depth": h, "body_x": x_b, "window_start": t0,
                "window_end": t1, "k_radiated": k_r, "incident_target": target, "calibration_gain": gain,
                "particles": int(result.particles), "steps": int(result.steps), "wall_seconds": wall,
-               "particles_free": int(free.particles), "steps_free": int(free.steps), "wall_seconds_free": wall_free,
+               "particles_free": int(free.particles), "steps_free": int(steps_free), "wall_seconds_free": wall_free,
                "tank_length": length, "relaxation_half_width": zone}
     if records_dir is not None:
         path = Path(records_dir) / f"{point.key}.npz"
