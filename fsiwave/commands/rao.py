@@ -178,9 +178,9 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
     ``tank_length``, ``body_x`` (m), ``surge_amplitude`` (|x|/a, -) and ``surge_phase`` (deg; NaN with surge
     held), ``particles_free`` of the body-free run, ``steps_free`` and ``wall_seconds_free`` (s) of the
-    body-free runs (both when calibrated), ``calibration_gain`` (target / measured of the first body-free run with
-    ``sweep.calibrate``, by which the wave amplitude of the second body-free run and the body run is
-    scaled; 1 without).
+    body-free runs (both when calibrated), ``calibration_gain`` (with ``sweep.calibrate``: target /
+    measured of the first body-free run, by which the wave amplitude of the second body-free run and of
+    the body run is scaled; 1 without).
     """
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import (add_pedal_relaxation, attach_body, hull_half_length, scene_body,
@@ -237,11 +237,11 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     gain, steps_free = 1.0, free.steps
     if point.method == "pedal" and base.sweep.calibrate:
         # A linear tank: the wave at the body scales with the forcing, so one rescaled run meets the target.
-        measured, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G, t_start=t0,
-                                          t_end=t1, k=k)
-        gain = float(target / abs(measured)) if abs(measured) > 0 else math.inf
+        first_wave, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G, t_start=t0,
+                                            t_end=t1, k=k)
+        gain = float(target / abs(first_wave)) if abs(first_wave) > 0 else math.inf
         if not 0.5 <= gain <= 2.0:  # a wave that far off is a tank problem, not a gain to correct
-            raise ConfigError(f"sweep.calibrate: the body-free wave at the body is {abs(measured):.4g} m against "
+            raise ConfigError(f"sweep.calibrate: the body-free wave at the body is {abs(first_wave):.4g} m against "
                               f"its target {target:.4g} m at λ = {fig['wavelength']:.4g} m, too far off to calibrate")
         scaled = {"wave.amplitude": gain * config.wave.amplitude}
         config, free_config = config.with_values(scaled), free_config.with_values(scaled)
