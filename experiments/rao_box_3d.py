@@ -99,9 +99,14 @@ def scene_text(dx, width, periods, threads, alpha=0.01, slip="tank"):
                         spring=round(spring, 6), alpha=alpha, slip=slip)
 
 
-def experiment_body(text):
-    """The SPH body of the experiment's scene (its mass, inertia and spring are the reference's)."""
-    return scene_body(build_scene(load_config(text=text).with_values({"wave.wavelength": 1.0, "body.x": 1.0})))
+def reference_body(text):
+    """The reference's hull and its loads, from the SPH body of the experiment's scene: the box mesh at its
+    draft (keel at y = -DRAFT, centred on x = z = 0), mass (kg), inertia tensor about G (kg m²) and the
+    springs {dof: stiffness}."""
+    config = load_config(text=text).with_values({"wave.wavelength": 1.0, "body.x": 1.0})
+    body = scene_body(build_scene(config))
+    mesh = box_mesh(LENGTH, BREADTH, HEIGHT).apply_translation((0.0, -DRAFT, 0.0))
+    return mesh, float(body.mass), np.asarray(body.inertia_tank, dtype=float), dict(config.body.spring_stiffness)
 
 
 def reference(text, omegas):
@@ -110,11 +115,8 @@ def reference(text, omegas):
     from fsiwave.theory.bem2d import rectangle, section_rao
     from fsiwave.theory.bem3d import hull_rao
 
-    body = experiment_body(text)
-    mass, inertia = float(body.mass), np.asarray(body.inertia_tank, dtype=float)
+    mesh, mass, inertia, spring = reference_body(text)
     y_g = -DRAFT + COG_ABOVE_KEEL
-    mesh = box_mesh(LENGTH, BREADTH, HEIGHT).apply_translation((0.0, -DRAFT, 0.0))
-    spring = dict(load_config(text=text).body.spring_stiffness)
     res = hull_rao(mesh, omegas, DEPTH, mass, (0.0, y_g, 0.0), inertia, dofs=("surge", "heave", "pitch"),
                    springs=spring, panel_size=0.025)
     section = rectangle(LENGTH, DRAFT, freeboard=HEIGHT - DRAFT)
@@ -143,10 +145,8 @@ def row_reference(text, omegas, counts, width, panel=0.05):
 
     from fsiwave.theory.bem3d import hull_rao
 
-    body = experiment_body(text)
-    mass, inertia = float(body.mass), np.asarray(body.inertia_tank, dtype=float)
-    spring = load_config(text=text).body.spring_stiffness["surge"]
-    one = box_mesh(LENGTH, BREADTH, HEIGHT).apply_translation((0.0, -DRAFT, 0.0))
+    one, mass, inertia, springs = reference_body(text)
+    spring = springs["surge"]
     rows = []
     for n in counts:
         side = (n - 1) // 2
