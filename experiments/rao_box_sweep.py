@@ -17,7 +17,8 @@ Run: ``cd experiments && python rao_box_sweep.py [--run] [--variant NAME]`` (NAM
 h2_freeslip, h2_freeslip_alpha002, h2_freeslip_alpha002_L4, h2_freeslip_alpha002_L4_ka024,
 h2_freeslip_alpha002_L4_ka024_fixedbed, h2_freeslip_alpha002_L4_ka012_fixedbed_long,
 h2_freeslip_alpha002_L4_ka024_fixedbed_long, h2_freeslip_alpha002_L4_ka024_fixedbed_calibrated,
-h2_freeslip_alpha002_L4_ka024_fixedbed_rerun) (``--run`` computes
+h2_freeslip_alpha002_L4_ka024_fixedbed_rerun, h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep,
+h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_calibrated) (``--run`` computes
 missing points, with 2 local workers or ``RAO_WORKERS``; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
@@ -26,7 +27,8 @@ only; ``h2_freeslip_alpha002`` with α = 0.002 too; ``..._L4`` in a pedal tank o
 default since ``wave.bed_lattice`` exists: every other variant ran on the material lattice; ``..._long``: the
 pitch resonance at ka = 0.012 and 0.024 over 12 periods; ``..._calibrated``: the fixed-bed sweep with
 ``sweep.calibrate``, the body-free run repeated at the amplitude that meets the target; ``..._rerun``: the fixed-bed sweep
-again, uncalibrated, with the calibrated sweep's code) and writes
+again, uncalibrated, with the calibrated sweep's code; ``..._longsweep[_calibrated]``: all eight fixed-bed
+points over 12 periods fitted over the last 6, uncalibrated and calibrated) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -76,6 +78,13 @@ VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_calibrated"] = VARIANTS["h2_fre
     "sweep.calibrate=true", VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][-1]]
 # The fixed-bed sweep again, uncalibrated, with the code of the calibrated one (the points' run-to-run scatter).
 VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_rerun"] = list(VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"])
+# The whole fixed-bed sweep over 12 periods fitted over the last 6, uncalibrated and calibrated: the pair's
+# differences are the scatter of a point with the longer window (the 4-period fits scatter by about ±5 points).
+VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep"] = VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][:-1] + \
+    LONG_WINDOW + VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][-1:]
+VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_calibrated"] = \
+    VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep"][:-1] + ["sweep.calibrate=true"] + \
+    VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][-1:]
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
@@ -93,7 +102,13 @@ VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", 
                                                                        "α = 0.002, tank ≥ 4 m, ka = 0.024, fixed bed, "
                                                                        "calibrated wavemaker",
                   "h2_freeslip_alpha002_L4_ka024_fixedbed_rerun": "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, "
-                                                                  "tank ≥ 4 m, ka = 0.024, fixed bed, rerun"}
+                                                                  "tank ≥ 4 m, ka = 0.024, fixed bed, rerun",
+                  "h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep": "dx = 0.02 m, h = 2 dx, free-slip hull, "
+                                                                      "α = 0.002, tank ≥ 4 m, ka = 0.024, fixed bed, "
+                                                                      "12 periods",
+                  "h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_calibrated":
+                      "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m, ka = 0.024, fixed bed, "
+                      "12 periods, calibrated wavemaker"}
 
 
 def use_variant(name: str):
