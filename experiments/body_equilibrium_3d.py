@@ -25,6 +25,7 @@ Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release 
 ``--cog-offset X Z`` moves G by X m along the box and Z m across it (names get ``_cog<X>_<Z>``): the box then
 floats trimmed and heeled at the equilibrium the hydrostatics solve for, no longer symmetric, and roll and
 pitch are measured from that attitude (a level box in these tanks keeps them by symmetry).
+``--settle S``: ``body.settle = S`` (1/s), the fluid damped while the box is held (names get ``_settle<S>``).
 ``... decay [dx [threads [duration]]]``: the heave decay check instead: the box, heave free only, released
 20 % of its draft too deep in a 1.6 × 1.2 m basin 0.3 m deep with walls across (``DECAY_TANK``), 2 s; the
 period between alternate zero crossings before the side walls' reflection returns, against the linear
@@ -77,6 +78,7 @@ x = {x}
 cog = [{cog_x}, 0.05, {cog_z}]
 dofs = {dofs}
 release = {release}
+settle = {settle}
 heave_offset = {heave_offset}
 sampling = "{sampling}"
 [output]
@@ -115,13 +117,13 @@ def tank_size(dx: float, sampling: str, tank: str = "default") -> tuple:
 
 
 def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", tank="default", decay=False,
-               cog_offset=(0.0, 0.0)):
+               cog_offset=(0.0, 0.0), settle=0.0):
     """The scene of the run: the equilibrium tank, or (``decay``) the heave decay basin."""
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(0.32, 0.2, 0.2).export(MESH)
     length, width, depth = DECAY_TANK if decay else tank_size(dx, sampling, tank)
-    return SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads, release=release,
+    return SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads, release=release, settle=settle,
                         shifting=shifting, sampling=sampling, length=round(length, 9), width=round(width, 9),
                         depth=depth, probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
                         x=round(length / 2, 9), sides="walls" if decay else "periodic",
@@ -131,15 +133,16 @@ def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattic
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice", tank: str = "default", cog_offset=(0.0, 0.0)):
+         sampling: str = "lattice", tank: str = "default", cog_offset=(0.0, 0.0), settle: float = 0.0):
     text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, tank,
-                                              cog_offset=cog_offset)
+                                              cog_offset=cog_offset, settle=settle)
     scene = build_scene(load_config(text=text))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
     name += "_lattice" if sampling == "lattice" else ""
     name += "" if tank == "default" else f"_{tank}"
     name += f"_cog{cog_offset[0]:g}_{cog_offset[1]:g}" if any(cog_offset) else ""
+    name += f"_settle{settle:g}" if settle > 0 else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -158,7 +161,7 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     weight = body.mass * 9.81
     held_force = {f"{lo:g}-{hi:g} s": float(np.mean(data["fluid_force"][(t > lo) & (t < hi) & ~free, 1]) / weight)
                   for lo, hi in ((0.1, 0.2), (0.2, 0.4), (0.4, 0.8)) if np.any((t > lo) & (t < hi) & ~free)}
-    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "shifting": shifting,
+    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "settle": settle, "shifting": shifting,
                "sampling": sampling, "length": length, "width": width, "depth": depth, "t_end": float(t[-1]),
                "particles": result.particles, "steps": result.steps, "wall_seconds": wall,
                "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / weight),
@@ -265,6 +268,11 @@ if __name__ == "__main__":
         k = args.index("--cog-offset")
         cog_offset = (float(args[k + 1]), float(args[k + 2]))
         del args[k:k + 3]
+    settle = 0.0
+    if "--settle" in args:
+        k = args.index("--settle")
+        settle = float(args[k + 1])
+        del args[k:k + 2]
     sampling = "lattice"
     if "--sampling" in args:
         k = args.index("--sampling")
@@ -272,4 +280,4 @@ if __name__ == "__main__":
         del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset)
+         float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset, settle)

@@ -142,6 +142,10 @@ CLI_CASES = [
             "body.slip: must be one of"),
     CliCase("mesh", "negative release time", _tank('body.mesh="{tmp}/box.stl"', *BODY, "body.release=-1"),
             "body.release: must be >= 0"),
+    CliCase("mesh", "negative settling rate", _tank('body.mesh="{tmp}/box.stl"', *BODY, "body.release=1",
+                                                    "body.settle=-5"), "body.settle: must be >= 0"),
+    CliCase("mesh", "settling without a hold", _tank('body.mesh="{tmp}/box.stl"', *BODY, "body.settle=20"),
+            "body.settle: damps the fluid while the body is held: it needs body.release > 0"),
     # command-line arguments
     CliCase("CLI", "unknown option", ("tank", "--bogus"), "unrecognized arguments: --bogus"),
     CliCase("CLI", "unknown command", ("wavepool",), "invalid choice"),

@@ -152,3 +152,31 @@ def test_a_simulation_records_the_surface_pressure_integral_beside_the_pairwise_
     assert np.all(np.isfinite(integral))
     assert np.mean(pairwise[late]) == pytest.approx(weight, rel=0.02)
     assert np.mean(integral[late]) == pytest.approx(weight, rel=0.02)
+
+
+def test_settling_damps_only_while_the_body_is_held(tmp_path):
+    """``body.settle``: a SettlingDamping group before the body (whose particles keep its index as group
+    code) that ends at ``body.release``; the held box still carries its weight (the damping acts on
+    velocities only), and once the box is free the damping has stopped."""
+    from fsiwave.bodies.hullforms import box_mesh
+    from fsiwave.scenes import build_scene, load_config
+    from fsiwave.sph import BODY, Solver
+    from fsiwave.sph.damping import SettlingDamping
+
+    mesh = tmp_path / "box.stl"
+    box_mesh(0.32, 0.2, 0.2).export(mesh)
+    scene = build_scene(load_config(overrides=[
+        "tank.depth=0.3", "tank.length=1.2", "wave.wavelength=1.2", "wave.amplitude=0", "output.probes_x=[0.1]",
+        f"sph.dx={DX}", "sph.h_factor=2.0", f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.6",
+        "body.cog=[0.0, 0.06]", 'body.dofs=["heave", "pitch"]', "body.release=0.02", "body.settle=40"]))
+    settle, body = scene.driven[-2], scene.driven[-1]
+    assert isinstance(settle, SettlingDamping) and (settle.sigma, settle.until) == (40.0, 0.02)
+    assert set(scene.particles.group[scene.particles.kind == BODY].tolist()) == {len(scene.driven) - 1}
+    solver = Solver(scene.particles, scene.params, driven=list(scene.driven))
+    solver.advance(0.02)
+    force = body.recorder.arrays()["fluid_force"]
+    assert np.mean(force[:, 1]) == pytest.approx(body.mass * 9.81, rel=0.02)
+    assert np.all(body.recorder.arrays()["motion"][:, 1] == body.recorder.arrays()["motion"][0, 1])  # held
+    v = solver.particles.vel.copy()
+    settle.fluid_hook(0.021, 1e-3, solver.particles.pos, v, solver.particles.kind)
+    np.testing.assert_array_equal(v, solver.particles.vel)  # after the release the hook leaves the fluid alone

@@ -1,5 +1,6 @@
 """The damping (sponge) zone: the compiled relaxation against a numpy twin, its rate profile, bad input, and
-the solver's fluid hook relaxing a moving fluid at the closed-form rate."""
+the solver's fluid hook relaxing a moving fluid at the closed-form rate; the settling damping of a start:
+the same closed-form rate until its end time, nothing after."""
 
 import math
 
@@ -7,7 +8,7 @@ import numpy as np
 import pytest
 
 from fsiwave.sph import FLUID, WALL, Solver
-from fsiwave.sph.damping import DampingZone, damping_rate, relax_velocity
+from fsiwave.sph.damping import DampingZone, SettlingDamping, damping_rate, relax_velocity
 from fsiwave.sph.tanks import still_water_tank
 
 
@@ -51,15 +52,25 @@ def test_bad_zone_is_refused_naming_the_argument(kwargs, key):
         DampingZone(**kwargs)
 
 
-def test_solver_hook_relaxes_fluid_at_the_closed_form_rate():
-    """A periodic free-slip layer set moving uniformly along x: its horizontal momentum is conserved (the
-    pairwise forces cancel and a free-slip bottom pushes only vertically). With a zone whose rate is
-    sigma_max everywhere (its end far before the layer), every step multiplies v by exp(-sigma dt) after
-    the kick, so the momentum decays as exp(-sigma t)."""
+def _moving_layer():
+    """A periodic free-slip layer set moving uniformly along x at 0.01 m/s: its horizontal momentum is
+    conserved (the pairwise forces cancel and a free-slip bottom pushes only vertically)."""
     particles, params = still_water_tank(dim=2, length=0.2, depth=0.1, dx=0.01, freeboard=0.05, periodic=True,
                                          slip="free-slip", threads=1)
     fluid = particles.kind == FLUID
     particles.vel[fluid, 0] = 0.01
+    return particles, params, fluid
+
+
+def _momentum(solver, fluid):
+    p = solver.particles
+    return np.sum(p.mass[fluid] * p.vel[fluid, 0])
+
+
+def test_solver_hook_relaxes_fluid_at_the_closed_form_rate():
+    """With a zone whose rate is sigma_max everywhere (its end far before the moving layer), every step
+    multiplies v by exp(-sigma dt) after the kick, so the momentum decays as exp(-sigma t)."""
+    particles, params, fluid = _moving_layer()
     sigma = 50.0
     zone = DampingZone(x_start=-100.0, length=1.0, sigma_max=sigma, dim=2)
     damped = Solver(particles, params, driven=[zone])
@@ -67,10 +78,30 @@ def test_solver_hook_relaxes_fluid_at_the_closed_form_rate():
     t_end = 0.004
     damped.advance(t_end)
     free.advance(t_end)
-    pd, pf = damped.particles, free.particles
-    mom_damped = np.sum(pd.mass[fluid] * pd.vel[fluid, 0])
-    mom_free = np.sum(pf.mass[fluid] * pf.vel[fluid, 0])
     mom0 = np.sum(particles.mass[fluid] * 0.01)
-    assert mom_free == pytest.approx(mom0, rel=1e-3)  # wall pressure terms are not exactly pairwise
-    assert mom_damped / mom_free == pytest.approx(math.exp(-sigma * t_end), rel=1e-3)
+    assert _momentum(free, fluid) == pytest.approx(mom0, rel=1e-3)  # wall pressure terms are not exactly pairwise
+    assert _momentum(damped, fluid) / _momentum(free, fluid) == pytest.approx(math.exp(-sigma * t_end), rel=1e-3)
     assert damped.t == pytest.approx(t_end)
+
+
+def test_settling_damps_at_the_closed_form_rate_until_its_end_then_not():
+    """The moving layer under SettlingDamping(sigma, until): its momentum decays as exp(-sigma t) up to
+    ``until`` and is conserved after it, so at 2 until it is exp(-sigma until) of the free layer's."""
+    particles, params, fluid = _moving_layer()
+    sigma, until = 50.0, 0.002
+    settled = Solver(particles, params, driven=[SettlingDamping(sigma=sigma, until=until, dim=2)])
+    free = Solver(particles, params)
+    settled.advance(until)
+    free.advance(until)
+    assert _momentum(settled, fluid) / _momentum(free, fluid) == pytest.approx(math.exp(-sigma * until), rel=1e-3)
+    ratio_at_end = _momentum(settled, fluid) / _momentum(free, fluid)
+    settled.advance(2 * until)
+    free.advance(2 * until)
+    assert _momentum(settled, fluid) / _momentum(free, fluid) == pytest.approx(ratio_at_end, rel=1e-3)
+
+
+@pytest.mark.parametrize("kwargs, key", [(dict(sigma=-1.0), "sigma"), (dict(sigma=math.nan), "sigma"),
+                                          (dict(until=-0.5), "until"), (dict(dim=1), "dim")])
+def test_bad_settling_is_refused_naming_the_argument(kwargs, key):
+    with pytest.raises(ValueError, match=key):
+        SettlingDamping(**kwargs)

@@ -8,6 +8,8 @@
   :class:`~fsiwave.bodies.BodyRecorder` attached (one row every ``record_every`` steps);
 - the fluid lattice carved around the hull (cells outside it by at least dx/4 are kept); the
   indices of the tank's own driven groups are renumbered accordingly (only fluid is removed);
+- with ``body.settle`` > 0, a :class:`fsiwave.sph.damping.SettlingDamping` before the body that damps
+  every fluid velocity at that rate while the body is held (``body.release``);
 - the solver box raised to hold the hull's freeboard.
 
 ``add_pedal_relaxation(scene, half_width, sigma_max)`` adds, in a periodic pedal tank, a
@@ -77,7 +79,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         raise ValueError(f"record_every: must be an integer >= 1, got {record_every!r}")
     params = scene.params
     layers = params.wall_layers
-    group = len(scene.driven)
+    group = len(scene.driven) + (1 if cb.settle > 0 else 0)  # its index among the driven groups (settling first)
     h = config.tank.depth
     x_hi = float(params.domain_max[0])
     try:
@@ -119,6 +121,10 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
                 raise ConfigError("body.x: the hull overlaps the wavemaker's particles")
             grp.indices = new_index[np.asarray(indices)]
         driven.append(grp)
+    if cb.settle > 0:
+        from fsiwave.sph.damping import SettlingDamping
+
+        driven.append(SettlingDamping(sigma=cb.settle, until=cb.release, dim=dim))
     driven.append(body)
 
     top = float(np.max(solid.pos[:, 1])) + 2 * config.sph.h_factor * dx

@@ -167,6 +167,8 @@ class BodyConfig:
     spring: dict = _key({}, "linear spring stiffness per dof (N/m or N·m/rad), e.g. {surge = 50.0}", kind=float)
     release: float = _key(0.0, "time (s) the body is held at its initial pose before it moves freely "
                           "(the fluid settles around it first)")
+    settle: float = _key(0.0, "while the body is held (body.release), every fluid velocity decays at this rate "
+                         "(1/s): the fluid carved around the hull settles without pressure pulses; 0 = off")
     heave_offset: float = _key(0.0, "start the body this far above (negative: below) its equilibrium (m), "
                                "e.g. for a heave decay test; the fluid is carved around the offset hull")
     slip: str = _key("tank", "wall condition on the hull: tank (the tank walls' own: no-slip in a pedal tank, "
@@ -418,7 +420,7 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
     _non_negative(config, "wave.amplitude", "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
                   "sph.delta", "sph.shifting", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
                   "output.sample_dt", "output.snapshot_every", "paddle.stroke", "wave.pedal_diameter", "beach.length",
-                  "beach.strength", "body.mass", "body.draft", "body.release", "sweep.steepness")
+                  "beach.strength", "body.mass", "body.draft", "body.release", "body.settle", "sweep.steepness")
     _need(sph.h_factor <= 3.0, "sph.h_factor", f"must be <= 3 (kernel support grows as h_factor^dim), got {sph.h_factor:g}")
     _need(sph.cfl <= 1.0, "sph.cfl", f"must be <= 1, got {sph.cfl:g}")
     _need(sph.delta <= 1.0, "sph.delta", f"must be <= 1, got {sph.delta:g}")
@@ -503,6 +505,8 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
         _need(sweep_base or 0.0 <= body.x <= tank.length, "body.x", f"body at x = {body.x:g} m is outside the tank [0, {tank.length:g}]")
         _need(abs(body.heave_offset) < tank.depth, "body.heave_offset",
               f"must be smaller than tank.depth = {tank.depth:g} m in size, got {body.heave_offset:g}")
+        _need(body.settle == 0 or body.release > 0, "body.settle",
+              "damps the fluid while the body is held: it needs body.release > 0")
 
     sweep = config.sweep
     for i, value in enumerate(sweep.periods):

@@ -14,6 +14,11 @@ coefficient reflects less than a sudden one at the same total damping.
 :class:`DampingZone` is a :class:`~fsiwave.sph.state.DrivenGroup` that drives no particles: the
 solver calls its ``fluid_hook(t, dt, x, v, kind)`` after the final half kick of every step (see the
 call order in :mod:`fsiwave.sph.solver`).
+
+:class:`SettlingDamping` is the same hook over the whole fluid and only at the start of a run: every
+fluid velocity decays at a uniform rate until a given time, a dynamic relaxation of a freshly built
+particle state (the fluid carved around a held body settles into the gaps the carve left without the
+pressure pulses an undamped start sends round).
 """
 
 from __future__ import annotations
@@ -26,7 +31,7 @@ import numpy as np
 
 from .state import FLUID, DrivenGroup
 
-__all__ = ["relax_velocity", "damping_rate", "DampingZone"]
+__all__ = ["relax_velocity", "damping_rate", "DampingZone", "SettlingDamping"]
 
 
 @numba.njit(cache=True, parallel=True)
@@ -59,30 +64,17 @@ def damping_rate(x, x_start: float, length: float, sigma_max: float) -> np.ndarr
 
 
 @dataclass
-class DampingZone(DrivenGroup):
-    """A damping zone over ``x_start`` .. ``x_start + length`` (m) with end rate ``sigma_max`` (1/s).
-
-    A driven group without particles (``indices`` empty): the solver calls :meth:`fluid_hook` once per
-    step. ``dim`` is the number of space dimensions of the scene (2 or 3). Raises ValueError on a
-    non-positive length, a negative rate or a bad dimension.
-    """
+class _FluidHookGroup(DrivenGroup):
+    """A driven group without particles (``indices`` empty) that acts only through its ``fluid_hook``,
+    which the solver calls once per step; ``dim`` is the scene's number of space dimensions (2 or 3)."""
 
     indices: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     reference_pos: np.ndarray = None
-    x_start: float = 0.0
-    length: float = 1.0
-    sigma_max: float = 1.0
     dim: int = 2
 
     def __post_init__(self):
         if self.dim not in (2, 3):
             raise ValueError(f"dim: must be 2 or 3, got {self.dim!r}")
-        if not (math.isfinite(self.length) and self.length > 0):
-            raise ValueError(f"length: the damping zone must be longer than 0 m, got {self.length}")
-        if not (math.isfinite(self.sigma_max) and self.sigma_max >= 0):
-            raise ValueError(f"sigma_max: must be a finite rate >= 0 1/s, got {self.sigma_max}")
-        if not math.isfinite(self.x_start):
-            raise ValueError(f"x_start: must be finite, got {self.x_start}")
         self.indices = np.zeros(0, dtype=np.int64)
         self.reference_pos = np.zeros((0, self.dim))
 
@@ -90,6 +82,29 @@ class DampingZone(DrivenGroup):
         """No particles to move: three empty (0, dim) arrays."""
         empty = np.zeros((0, self.dim))
         return empty, empty.copy(), empty.copy()
+
+
+@dataclass
+class DampingZone(_FluidHookGroup):
+    """A damping zone over ``x_start`` .. ``x_start + length`` (m) with end rate ``sigma_max`` (1/s).
+
+    A driven group without particles: the solver calls :meth:`fluid_hook` once per step. ``dim`` is the
+    number of space dimensions of the scene (2 or 3). Raises ValueError on a non-positive length, a
+    negative rate or a bad dimension.
+    """
+
+    x_start: float = 0.0
+    length: float = 1.0
+    sigma_max: float = 1.0
+
+    def __post_init__(self):
+        super().__post_init__()
+        if not (math.isfinite(self.length) and self.length > 0):
+            raise ValueError(f"length: the damping zone must be longer than 0 m, got {self.length}")
+        if not (math.isfinite(self.sigma_max) and self.sigma_max >= 0):
+            raise ValueError(f"sigma_max: must be a finite rate >= 0 1/s, got {self.sigma_max}")
+        if not math.isfinite(self.x_start):
+            raise ValueError(f"x_start: must be finite, got {self.x_start}")
 
     def rate(self, x) -> np.ndarray:
         """Relaxation rate sigma(x) (1/s) at positions ``x`` (m)."""
@@ -99,3 +114,27 @@ class DampingZone(DrivenGroup):
         """Relax the fluid velocities ``v`` (N, 3) in place over the step ``dt`` (s) ending at ``t`` (s)."""
         if self.sigma_max > 0:
             relax_velocity(x, v, kind, float(dt), float(self.x_start), float(self.length), float(self.sigma_max), 0)
+
+
+@dataclass
+class SettlingDamping(_FluidHookGroup):
+    """Every fluid velocity multiplied by exp(-``sigma`` dt) in each step that ends at or before ``until`` (s).
+
+    ``sigma``: relaxation rate (1/s); ``dim``: 2 or 3. A driven group without particles, like
+    :class:`DampingZone`. Raises ValueError on a negative or non-finite rate or time.
+    """
+
+    sigma: float = 0.0
+    until: float = 0.0
+
+    def __post_init__(self):
+        super().__post_init__()
+        if not (math.isfinite(self.sigma) and self.sigma >= 0):
+            raise ValueError(f"sigma: must be a finite rate >= 0 1/s, got {self.sigma}")
+        if not (math.isfinite(self.until) and self.until >= 0):
+            raise ValueError(f"until: must be a finite time >= 0 s, got {self.until}")
+
+    def fluid_hook(self, t: float, dt: float, x: np.ndarray, v: np.ndarray, kind: np.ndarray) -> None:
+        """Relax the fluid velocities ``v`` (N, 3) in place over the step ``dt`` (s) ending at ``t`` (s)."""
+        if self.sigma > 0 and t <= self.until + 1e-12:
+            v[kind == FLUID] *= math.exp(-self.sigma * dt)
