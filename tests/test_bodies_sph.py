@@ -10,6 +10,7 @@ without a body), after which a free box lists by 1-2 degrees. At h = 2 dx the la
 equilibrium is also checked over 3 s there; see docs/bodies.md for the long-run numbers.
 """
 
+import math
 import pathlib
 import sys
 
@@ -180,3 +181,46 @@ def test_settling_damps_only_while_the_body_is_held(tmp_path):
     v = solver.particles.vel.copy()
     settle.fluid_hook(0.021, 1e-3, solver.particles.pos, v, solver.particles.kind)
     np.testing.assert_array_equal(v, solver.particles.vel)  # after the release the hook leaves the fluid alone
+
+
+def test_box_three_spacings_above_the_bed_lets_no_particle_through():
+    """A 2D box released trimmed 2° from its equilibrium with three spacings of water under its keel
+    (h = 2 dx, 0.16 m deep; the least that scenes accept, 1.5 h): over 2 s no fluid particle goes below
+    the bed's surface, the hull keeps clear of the bed and its heave stays within a spacing (measured:
+    +1.0 / -0.2 mm). With two spacings the same box sinks onto the bed and through it (1.15 s)."""
+    from fsiwave.sph import FLUID
+
+    depth = 0.16
+    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=depth, draft=0.1,
+                                         cog=(0.0, 0.06), dofs=("heave", "pitch"), h_factor=2.0,
+                                         pitch_offset=math.radians(2.0))
+    lowest = []
+
+    def watch(solver):
+        if solver.n_steps % 20 == 0:
+            lowest.append(float(solver.x[solver.kind == FLUID, 1].min()))
+
+    t, motion, force, solver = run(particles, params, body, 2.0, every=20, callback=watch)
+    assert solver.t == pytest.approx(2.0)
+    assert min(lowest) > -depth  # the bed's surface: its first particle row sits dx/2 below it
+    hull = solver.particles.pos[body.indices]
+    assert hull[:, 1].min() > -depth + DX  # the hull's outer particles, dx/2 inside its surface
+    heave = motion[:, 1] - body.hydrostatics.cog_position[1]
+    assert np.max(np.abs(heave)) < DX
+
+
+def test_a_keel_too_close_to_the_bed_is_refused(tmp_path):
+    """Scenes refuse a hull with less than 1.5 h of water under its keel, naming body.draft."""
+    from fsiwave.bodies.hullforms import box_mesh
+    from fsiwave.scenes import build_scene, load_config
+    from fsiwave.scenes.config import ConfigError
+
+    mesh = tmp_path / "box.stl"
+    box_mesh(0.32, 0.2, 0.2).export(mesh)
+    base = ["tank.length=1.2", "wave.wavelength=1.2", "wave.amplitude=0", "output.probes_x=[0.1]", f"sph.dx={DX}",
+            f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.6", "body.cog=[0.0, 0.06]"]
+    with pytest.raises(ConfigError, match=r"body.draft: the keel is 2 spacings above the bed; at sph.h_factor = 2 "
+                                          r"the hull needs 3 spacings"):
+        build_scene(load_config(overrides=base + ["tank.depth=0.14", "sph.h_factor=2.0"]))
+    assert build_scene(load_config(overrides=base + ["tank.depth=0.16", "sph.h_factor=2.0"])).info["body_particles"] > 0
+    assert build_scene(load_config(overrides=base + ["tank.depth=0.14", "sph.h_factor=1.3"])).info["body_particles"] > 0

@@ -37,6 +37,8 @@ __all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scen
 
 RHO0 = 1000.0
 """Reference density of water (kg/m^3), as in the tank scenes."""
+MIN_KEEL_GAP_H = 1.5
+"""Least water under a hull's keel, in smoothing lengths h (and at least one spacing dx)."""
 
 
 def _take(particles: Particles, keep: np.ndarray) -> Particles:
@@ -106,10 +108,19 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     new_index = np.cumsum(keep) - 1
     carved = _take(old, keep)
     solid = body.particles()
-    keel = float(np.min(solid.pos[:, 1]))
-    if cb.heave_offset and keel < -h + dx:
+    keel = float(np.min(solid.pos[:, 1])) - 0.5 * dx  # the outer hull particles lie dx/2 inside the surface
+    if cb.heave_offset and keel < -h + 0.5 * dx:
         raise ConfigError(f"body.heave_offset: the offset hull reaches y = {keel:.4g} m, into the bed "
-                          f"(at {-h:g} m; keep it above {-h + dx:g} m)")
+                          f"(at {-h:g} m)")
+    # Measured (docs/bodies.md): at h = 2 dx a box with 2 spacings of water under its keel sinks onto the bed
+    # (the thin layer is squeezed out) while one with 3 holds; at h = 1.3 dx 2 spacings hold.
+    gap_min = max(dx, MIN_KEEL_GAP_H * config.sph.h_factor * dx)
+    if keel + h < gap_min - 1e-9 * dx:
+        key = "body.heave_offset" if cb.heave_offset else "body.draft"
+        raise ConfigError(f"{key}: the keel is {(keel + h) / dx:.3g} spacings above the bed; at sph.h_factor = "
+                          f"{config.sph.h_factor:g} the hull needs {gap_min / dx:.3g} spacings ({MIN_KEEL_GAP_H:g} h) "
+                          f"of water under it, or the layer is squeezed out and the hull sinks onto the bed "
+                          f"(deepen tank.depth or refine sph.dx)")
     particles = Particles.concatenate([carved, solid])
     body.place_indices(carved.n)
 
