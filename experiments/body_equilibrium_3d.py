@@ -26,6 +26,8 @@ Run: ``python experiments/body_equilibrium_3d.py [periods [dx [threads [release 
 floats trimmed and heeled at the equilibrium the hydrostatics solve for, no longer symmetric, and roll and
 pitch are measured from that attitude (a level box in these tanks keeps them by symmetry).
 ``--settle S``: ``body.settle = S`` (1/s), the fluid damped while the box is held (names get ``_settle<S>``).
+``--walls``: walls across the tank instead of periodic sides (names get ``_walls``): in the tight tank the
+box's sides are then one kernel support from a wall at dx = 10 mm, two spacings at 20 mm.
 ``... decay [dx [threads [duration]]]``: the heave decay check instead: the box, heave free only, released
 20 % of its draft too deep in a 1.6 × 1.2 m basin 0.3 m deep with walls across (``DECAY_TANK``), 2 s; the
 period between alternate zero crossings before the side walls' reflection returns, against the linear
@@ -117,7 +119,7 @@ def tank_size(dx: float, sampling: str, tank: str = "default") -> tuple:
 
 
 def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattice", tank="default", decay=False,
-               cog_offset=(0.0, 0.0), settle=0.0):
+               cog_offset=(0.0, 0.0), settle=0.0, walls=False):
     """The scene of the run: the equilibrium tank, or (``decay``) the heave decay basin."""
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
@@ -126,16 +128,17 @@ def scene_text(periods, dx, threads, release=0.0, shifting=0.0, sampling="lattic
     return SCENE.format(periods=periods, mesh=MESH.as_posix(), dx=dx, threads=threads, release=release, settle=settle,
                         shifting=shifting, sampling=sampling, length=round(length, 9), width=round(width, 9),
                         depth=depth, probe_a=round(length / 4, 9), probe_b=round(3 * length / 4, 9),
-                        x=round(length / 2, 9), sides="walls" if decay else "periodic",
+                        x=round(length / 2, 9), sides="walls" if decay or walls else "periodic",
                         dofs='["heave"]' if decay else '["heave", "roll", "pitch"]',
                         heave_offset=DECAY_OFFSET if decay else 0.0, cog_x=cog_offset[0],
                         cog_z=cog_offset[1]), (length, width, depth)
 
 
 def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: float = 0.0, shifting: float = 0.0,
-         sampling: str = "lattice", tank: str = "default", cog_offset=(0.0, 0.0), settle: float = 0.0):
+         sampling: str = "lattice", tank: str = "default", cog_offset=(0.0, 0.0), settle: float = 0.0,
+         walls: bool = False):
     text, (length, width, depth) = scene_text(periods, dx, threads, release, shifting, sampling, tank,
-                                              cog_offset=cog_offset, settle=settle)
+                                              cog_offset=cog_offset, settle=settle, walls=walls)
     scene = build_scene(load_config(text=text))
     name = "body_equilibrium_3d" if dx == 0.025 else f"body_equilibrium_3d_dx{dx:g}"
     name += (f"_release{release:g}" if release > 0 else "") + (f"_shift{shifting:g}" if shifting > 0 else "")
@@ -143,6 +146,7 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     name += "" if tank == "default" else f"_{tank}"
     name += f"_cog{cog_offset[0]:g}_{cog_offset[1]:g}" if any(cog_offset) else ""
     name += f"_settle{settle:g}" if settle > 0 else ""
+    name += "_walls" if walls else ""
     body = scene.driven[-1]
     y0 = float(body.x[1])
     start = time.perf_counter()
@@ -161,7 +165,8 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     weight = body.mass * 9.81
     held_force = {f"{lo:g}-{hi:g} s": float(np.mean(data["fluid_force"][(t > lo) & (t < hi) & ~free, 1]) / weight)
                   for lo, hi in ((0.1, 0.2), (0.2, 0.4), (0.4, 0.8)) if np.any((t > lo) & (t < hi) & ~free)}
-    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "settle": settle, "shifting": shifting,
+    summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "settle": settle, "walls": walls,
+               "shifting": shifting,
                "sampling": sampling, "length": length, "width": width, "depth": depth, "t_end": float(t[-1]),
                "particles": result.particles, "steps": result.steps, "wall_seconds": wall,
                "mean_Fy_over_weight": float(np.mean(data["fluid_force"][t > 0.2, 1]) / weight),
@@ -268,6 +273,9 @@ if __name__ == "__main__":
         k = args.index("--cog-offset")
         cog_offset = (float(args[k + 1]), float(args[k + 2]))
         del args[k:k + 3]
+    walls = "--walls" in args
+    if walls:
+        args.remove("--walls")
     settle = 0.0
     if "--settle" in args:
         k = args.index("--settle")
@@ -280,4 +288,4 @@ if __name__ == "__main__":
         del args[k:k + 2]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
-         float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset, settle)
+         float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset, settle, walls)

@@ -3,7 +3,7 @@
 The box (G 3 mm forward and 1 mm aside, so it floats at heel 1.71° and trim −2.01°) is held at its
 hydrostatic attitude for 1 s in the 0.4 × 0.28 m tank 0.16 m deep; h = 2 dx. Every ``every`` s the run
 logs the fastest fluid particle (speed, position), the closest fluid pair and the closest fluid–body
-pair (in dx, with positions), and the fluid pressure range, until ``t_end`` or the run stops. Variants
+pair (in dx, with positions), the fluid pressure range and the box's heave (mm), until ``t_end`` or the run stops. Variants
 (``--alpha A``: artificial viscosity; ``--clearance C``: carve the fluid C dx outside the hull instead
 of the scenes' 0.25 dx; ``--settle S``: ``body.settle = S``, every fluid velocity damped at S 1/s while
 the box is held, a dynamic relaxation of the carved fluid) test suspected causes and a remedy.
@@ -27,6 +27,7 @@ from scipy.spatial import cKDTree
 import fsiwave.bodies as bodies
 from fsiwave.errors import SimulationError
 from fsiwave.scenes import build_scene
+from fsiwave.scenes.body import scene_body
 from fsiwave.scenes.config import load_config
 from fsiwave.sph import FLUID, Solver
 
@@ -51,6 +52,8 @@ def onset(dx: float = 0.01, t_end: float = 0.6, every: float = 0.05, alpha: floa
         if clearance is not None:
             bodies.outside_body = carve
     params = scene.params if alpha is None else dataclasses.replace(scene.params, alpha=alpha)
+    body = scene_body(scene)
+    y_start = float(body.x[1])
     solver = Solver(scene.particles, params, driven=list(scene.driven))
     rows, start, n = [], time.perf_counter(), 0
     while solver.t < t_end - 1e-9:
@@ -74,6 +77,7 @@ def onset(dx: float = 0.01, t_end: float = 0.6, every: float = 0.05, alpha: floa
                      "min_fluid_wall_dx": float(wall[nearest_wall] / dx),
                      "wall_pair_at": np.round(pos[nearest_wall], 4).tolist(),
                      "p_min": float(p.pressure[fluid].min()), "p_max": float(p.pressure[fluid].max()),
+                     "body_heave_mm": 1e3 * float(body.x[1] - y_start),
                      "wall_seconds": round(time.perf_counter() - start, 1)})
         print(rows[-1], flush=True)
     return rows

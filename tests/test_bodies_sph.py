@@ -185,7 +185,7 @@ def test_settling_damps_only_while_the_body_is_held(tmp_path):
 
 def test_box_three_spacings_above_the_bed_lets_no_particle_through():
     """A 2D box released trimmed 2° from its equilibrium with three spacings of water under its keel
-    (h = 2 dx, 0.16 m deep; the least that scenes accept, 1.5 h): over 2 s no fluid particle goes below
+    (h = 2 dx, 0.16 m deep; scenes accept 1.25 h = 2.5 spacings or more): over 2 s no fluid particle goes below
     the bed's surface, the hull keeps clear of the bed and its heave stays within a spacing (measured:
     +1.0 / -0.2 mm). With two spacings the same box sinks onto the bed and through it (1.15 s)."""
     from fsiwave.sph import FLUID
@@ -210,7 +210,7 @@ def test_box_three_spacings_above_the_bed_lets_no_particle_through():
 
 
 def test_a_keel_too_close_to_the_bed_is_refused(tmp_path):
-    """Scenes refuse a hull with less than 1.5 h of water under its keel, naming body.draft."""
+    """Scenes refuse a hull with less than 1.25 h of water under its keel, naming body.draft."""
     from fsiwave.bodies.hullforms import box_mesh
     from fsiwave.scenes import build_scene, load_config
     from fsiwave.scenes.config import ConfigError
@@ -220,7 +220,7 @@ def test_a_keel_too_close_to_the_bed_is_refused(tmp_path):
     base = ["tank.length=1.2", "wave.wavelength=1.2", "wave.amplitude=0", "output.probes_x=[0.1]", f"sph.dx={DX}",
             f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.6", "body.cog=[0.0, 0.06]"]
     with pytest.raises(ConfigError, match=r"body.draft: the keel is 2 spacings above the bed; at sph.h_factor = 2 "
-                                          r"the hull needs 3 spacings"):
+                                          r"the hull needs 2.5 spacings"):
         build_scene(load_config(overrides=base + ["tank.depth=0.14", "sph.h_factor=2.0"]))
     assert build_scene(load_config(overrides=base + ["tank.depth=0.16", "sph.h_factor=2.0"])).info["body_particles"] > 0
     assert build_scene(load_config(overrides=base + ["tank.depth=0.14", "sph.h_factor=1.3"])).info["body_particles"] > 0

@@ -37,7 +37,7 @@ __all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scen
 
 RHO0 = 1000.0
 """Reference density of water (kg/m^3), as in the tank scenes."""
-MIN_KEEL_GAP_H = 1.5
+MIN_KEEL_GAP_H = 1.25
 """Least water under a hull's keel, in smoothing lengths h (and at least one spacing dx)."""
 
 
@@ -113,7 +113,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         raise ConfigError(f"body.heave_offset: the offset hull reaches y = {keel:.4g} m, into the bed "
                           f"(at {-h:g} m)")
     # Measured (docs/bodies.md): at h = 2 dx a box with 2 spacings of water under its keel sinks onto the bed
-    # (the thin layer is squeezed out) while one with 3 holds; at h = 1.3 dx 2 spacings hold.
+    # (the thin layer is squeezed out) while one with 2.5 or more holds; at h = 1.3 dx 2 spacings hold.
     gap_min = max(dx, MIN_KEEL_GAP_H * config.sph.h_factor * dx)
     if keel + h < gap_min - 1e-9 * dx:
         key = "body.heave_offset" if cb.heave_offset else "body.draft"
