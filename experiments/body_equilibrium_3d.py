@@ -100,6 +100,17 @@ NATURAL_PERIOD = 0.8249
 (experiments/bem3d_reference.py, results/bem3d_box.csv), s."""
 
 
+def take_option(args: list, name: str, count: int = 1):
+    """The ``count`` values after option ``name`` in the argument list ``args``, removed from it with the
+    option; None when the option is absent."""
+    if name not in args:
+        return None
+    k = args.index(name)
+    values = args[k + 1:k + 1 + count]
+    del args[k:k + 1 + count]
+    return values
+
+
 def tank_size(dx: float, sampling: str, tank: str = "default") -> tuple:
     """(length, width, depth) m of the tank: with the lattice sampling, about 1.0 x 0.5 m (``tank`` =
     "compact": 0.64 x 0.4 m; "tight": 0.4 x 0.28 m, 0.16 m deep) with the box's faces halfway between fluid lattice nodes (a whole number of spacings from
@@ -268,24 +279,12 @@ if __name__ == "__main__":
         if option in args:
             args.remove(option)
             tank = option[2:]
-    cog_offset = (0.0, 0.0)
-    if "--cog-offset" in args:
-        k = args.index("--cog-offset")
-        cog_offset = (float(args[k + 1]), float(args[k + 2]))
-        del args[k:k + 3]
+    cog_offset = tuple(float(v) for v in take_option(args, "--cog-offset", 2) or (0.0, 0.0))
     walls = "--walls" in args
     if walls:
         args.remove("--walls")
-    settle = 0.0
-    if "--settle" in args:
-        k = args.index("--settle")
-        settle = float(args[k + 1])
-        del args[k:k + 2]
-    sampling = "lattice"
-    if "--sampling" in args:
-        k = args.index("--sampling")
-        sampling = args[k + 1]
-        del args[k:k + 2]
+    settle = float((take_option(args, "--settle") or [0.0])[0])
+    sampling = (take_option(args, "--sampling") or ["lattice"])[0]
     main(float(args[0]) if args else 4.0, float(args[1]) if len(args) > 1 else 0.025,
          int(args[2]) if len(args) > 2 else 1, float(args[3]) if len(args) > 3 else 0.0,
          float(args[4]) if len(args) > 4 else 0.0, sampling, tank, cog_offset, settle, walls)

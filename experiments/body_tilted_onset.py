@@ -32,7 +32,7 @@ from fsiwave.scenes.config import load_config
 from fsiwave.sph import FLUID, Solver
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from body_equilibrium_3d import RESULTS, scene_text  # noqa: E402
+from body_equilibrium_3d import RESULTS, scene_text, take_option  # noqa: E402
 
 COG_OFFSET = (0.003, 0.001)
 HOLD = 1.0
@@ -85,12 +85,8 @@ def onset(dx: float = 0.01, t_end: float = 0.6, every: float = 0.05, alpha: floa
 
 def main(argv):
     def option(name):
-        if name in argv:
-            k = argv.index(name)
-            value = float(argv[k + 1])
-            del argv[k:k + 2]
-            return value
-        return None
+        value = take_option(argv, name)
+        return float(value[0]) if value else None
 
     alpha, clearance, settle = option("--alpha"), option("--clearance"), option("--settle")
     dx = float(argv[0]) if argv else 0.01

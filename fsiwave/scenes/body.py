@@ -70,6 +70,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     ``body.*`` key for a body that cannot be built (bad mesh, unstable, outside the fluid).
     """
     from fsiwave.bodies import BodyRecorder, body_from_config, outside_body
+    from fsiwave.sph.damping import SettlingDamping
 
     config = scene.config
     if body_config is not None:
@@ -81,7 +82,9 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         raise ValueError(f"record_every: must be an integer >= 1, got {record_every!r}")
     params = scene.params
     layers = params.wall_layers
-    group = len(scene.driven) + (1 if cb.settle > 0 else 0)  # its index among the driven groups (settling first)
+    # the settling damping goes between the tank's groups and the body, whose group code is its index
+    settling = [SettlingDamping(sigma=cb.settle, until=cb.release, dim=dim)] if cb.settle > 0 else []
+    group = len(scene.driven) + len(settling)
     h = config.tank.depth
     x_hi = float(params.domain_max[0])
     try:
@@ -100,6 +103,18 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         raise ConfigError(f"body.{key if key in known else 'mesh'}: {text}") from None
     body.x = body.x + np.array([0.0, cb.heave_offset, 0.0])  # the equilibrium itself unless offset
     body.recorder = BodyRecorder(every=record_every)
+    # Measured (docs/bodies.md): at h = 2 dx a box with 2 spacings of water under its keel sinks onto the bed
+    # (the thin layer is squeezed out) while one with 2.5 or more holds; at h = 1.3 dx 2 spacings hold.
+    gap = float(np.min(body.positions()[:, 1])) - 0.5 * dx + h  # outer hull particles lie dx/2 inside the hull
+    gap_min = max(dx, MIN_KEEL_GAP_H * config.sph.h_factor * dx)
+    if gap < gap_min - 1e-9 * dx:
+        if cb.heave_offset and gap < 0.5 * dx:
+            raise ConfigError(f"body.heave_offset: the offset hull reaches y = {gap - h:.4g} m, into the bed "
+                              f"(at {-h:g} m)")
+        raise ConfigError(f"{'body.heave_offset' if cb.heave_offset else 'body.draft'}: the keel is "
+                          f"{gap / dx:.3g} spacings above the bed; at sph.h_factor = {config.sph.h_factor:g} the "
+                          f"hull needs {gap_min / dx:.3g} spacings ({MIN_KEEL_GAP_H:g} h) of water under it, or the "
+                          f"layer is squeezed out and the hull sinks onto the bed (deepen tank.depth or refine sph.dx)")
 
     old = scene.particles
     keep = np.ones(old.n, dtype=bool)
@@ -108,19 +123,6 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     new_index = np.cumsum(keep) - 1
     carved = _take(old, keep)
     solid = body.particles()
-    keel = float(np.min(solid.pos[:, 1])) - 0.5 * dx  # the outer hull particles lie dx/2 inside the surface
-    if cb.heave_offset and keel < -h + 0.5 * dx:
-        raise ConfigError(f"body.heave_offset: the offset hull reaches y = {keel:.4g} m, into the bed "
-                          f"(at {-h:g} m)")
-    # Measured (docs/bodies.md): at h = 2 dx a box with 2 spacings of water under its keel sinks onto the bed
-    # (the thin layer is squeezed out) while one with 2.5 or more holds; at h = 1.3 dx 2 spacings hold.
-    gap_min = max(dx, MIN_KEEL_GAP_H * config.sph.h_factor * dx)
-    if keel + h < gap_min - 1e-9 * dx:
-        key = "body.heave_offset" if cb.heave_offset else "body.draft"
-        raise ConfigError(f"{key}: the keel is {(keel + h) / dx:.3g} spacings above the bed; at sph.h_factor = "
-                          f"{config.sph.h_factor:g} the hull needs {gap_min / dx:.3g} spacings ({MIN_KEEL_GAP_H:g} h) "
-                          f"of water under it, or the layer is squeezed out and the hull sinks onto the bed "
-                          f"(deepen tank.depth or refine sph.dx)")
     particles = Particles.concatenate([carved, solid])
     body.place_indices(carved.n)
 
@@ -132,11 +134,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
                 raise ConfigError("body.x: the hull overlaps the wavemaker's particles")
             grp.indices = new_index[np.asarray(indices)]
         driven.append(grp)
-    if cb.settle > 0:
-        from fsiwave.sph.damping import SettlingDamping
-
-        driven.append(SettlingDamping(sigma=cb.settle, until=cb.release, dim=dim))
-    driven.append(body)
+    driven += settling + [body]
 
     top = float(np.max(solid.pos[:, 1])) + 2 * config.sph.h_factor * dx
     if top > params.domain_max[1]:
