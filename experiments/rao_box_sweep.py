@@ -20,7 +20,8 @@ h2_freeslip_alpha002_L4_ka024_fixedbed_long, h2_freeslip_alpha002_L4_ka024_fixed
 h2_freeslip_alpha002_L4_ka024_fixedbed_rerun, h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep,
 h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_calibrated, h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_dx03,
 h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_dx01, h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep,
-h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated) (``--run`` computes
+h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated, h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24)
+(``--run`` computes
 missing points, with 2 local workers or ``RAO_WORKERS``; without it only the stored points are collected; a variant runs
 the same sweep with h = 2 dx at dx = 0.02 m (λ/L = 3, 4, 5), at 0.01 m (λ/L = 3, pedal only) or with
 α = 0.002 (``h2_alpha002``, pedal only), with a free-slip hull in the no-slip tank (``h2_freeslip``, pedal
@@ -33,7 +34,8 @@ again, uncalibrated, with the calibrated sweep's code; ``..._longsweep[_calibrat
 points over 12 periods fitted over the last 6, uncalibrated and calibrated, with the paddle tank at the same
 eight wavelengths; ``..._dx03``, ``..._dx01``: that sweep at λ/L = 3 and 4 at dx = 0.03 and 0.01 m, pedal and
 paddle, for ``rao_speed_error.py``; ``..._ka012_fixedbed_longsweep[_calibrated]``: the 12-period sweep, both
-wavemakers (the calibrated one pedal only), at ka = 0.012) and writes
+wavemakers (the calibrated one pedal only), at ka = 0.012; ``..._ka012_fixedbed_sweep24``: its pedal points over
+24 periods fitted over the last 12, beside its paddle points) and writes
 ``rao_box_<variant>.csv/.png/_table.md``).
 """
 
@@ -98,6 +100,11 @@ VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"] = [
 VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated"] = \
     VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][:-1] + ["sweep.calibrate=true"] + \
     VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][-1:]
+# The ka = 0.012 sweep over 24 periods fitted over the last 12 (the resonances first): round the pitch
+# resonance the response is still changing in a 12-period run's last 6 periods (docs/rao.md).
+VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24"] = [
+    o for o in VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][:-1] if o not in LONG_WINDOW] + [
+    "run.periods=24", "output.fit_periods=12", "sweep.wavelengths=[1.05, 1.2, 1.35, 0.75, 0.9, 1.5, 1.65, 1.8]"]
 # Speed against error at the best setting: the 12-period sweep at λ/L = 3 and 4 at coarser and finer particles,
 # pedal and paddle (at dx = 0.02 m the 12-period sweep itself; a paddle point's run length and tank are set by
 # the re-reflection, not by run.periods or the bed lattice).
@@ -109,6 +116,9 @@ WITH_PADDLE = {"h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_dx03", "h2_free
 # The paddle points of a variant are at λ = 0.9 and 1.2 m, except for the 12-period sweeps: all eight of
 # their wavelengths, so that their figures show both wavemakers across the resonances.
 PADDLE_ALL_POINTS = {"h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep", "h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"}
+# A variant whose paddle points are another's: the paddle's run is set by its re-reflection, not by run.periods,
+# so the 24-period pedal sweep shares the 12-period sweep's paddle points.
+PADDLE_FROM = {"h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24": "h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"}
 VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", "h2_dx01": "dx = 0.01 m, h = 2 dx",
                   "h2_alpha002": "dx = 0.02 m, h = 2 dx, α = 0.002",
                   "h2_freeslip": "dx = 0.02 m, h = 2 dx, free-slip hull",
@@ -139,16 +149,20 @@ VARIANT_TITLES = {"": "dx = 0.02 m, h = 1.3 dx", "h2": "dx = 0.02 m, h = 2 dx", 
                   "h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated":
                       "dx = 0.02 m, h = 2 dx, free-slip hull, α = 0.002, tank ≥ 4 m, ka = 0.012, fixed bed, "
                       "12 periods, calibrated wavemaker",
+                  "h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24": "dx = 0.02 m, h = 2 dx, free-slip hull, "
+                                                                        "α = 0.002, tank ≥ 4 m, ka = 0.012, fixed bed, "
+                                                                        "pedal 24 periods",
                   **{f"h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_dx{d}": f"dx = 0.{d} m, h = 2 dx, free-slip hull, "
                      "α = 0.002, tank ≥ 4 m, ka = 0.024, fixed bed, 12 periods" for d in ("03", "01")}}
 
 
 def use_variant(name: str):
     """Point SWEEPS at the folders of variant ``name`` (its pedal points; paddle points where given)."""
-    extra = VARIANTS[name]
-    SWEEPS["pedal"] = (RESULTS / f"rao_box_{name}", extra)
-    wavelengths = extra[-1] if name in PADDLE_ALL_POINTS else "sweep.wavelengths=[0.9, 1.2]"
-    SWEEPS["paddle"] = (RESULTS / f"rao_box_paddle_{name}", extra[:-1] + [wavelengths])
+    SWEEPS["pedal"] = (RESULTS / f"rao_box_{name}", VARIANTS[name])
+    paddle = PADDLE_FROM.get(name, name)
+    extra = VARIANTS[paddle]
+    wavelengths = extra[-1] if paddle in PADDLE_ALL_POINTS else "sweep.wavelengths=[0.9, 1.2]"
+    SWEEPS["paddle"] = (RESULTS / f"rao_box_paddle_{paddle}", extra[:-1] + [wavelengths])
 BODY_LENGTH = 0.3
 
 

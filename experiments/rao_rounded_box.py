@@ -9,7 +9,8 @@ reference of the same rounded section. Potential flow has no separation, so if t
 (docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
-Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long] [--calibrated]``
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX]``
+(``--dx``: particle spacing DX m instead of 0.02; names get ``_dx<mm>``)
 (``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``).
 """
 
@@ -33,6 +34,15 @@ wavelengths, λ/L = 2.5 ... 6, and at λ/L = 3.25 and 3.75 either side of the ro
 resonance (names end ``_long``)."""
 
 
+def resonance(periods: int, wavelengths=(0.975, 1.05, 1.125, 1.2)) -> list:
+    """``--resonance [--periods N] [--wavelengths A,B,...]``: the ``--long`` setting over N periods (default
+    24) fitted over the last N/2 at λ/L = 3.25 ... 4 (or the given wavelengths, m), round the pitch resonance
+    (names end ``_resonance``, ``_resonance<N>`` for N ≠ 24): the pitch response there is still changing in a
+    12-period run's last 6 periods."""
+    return LONG[:6] + ["--set", f"run.periods={periods}", "--set", f"output.fit_periods={periods / 2:g}",
+                       "--set", f"sweep.wavelengths=[{', '.join(f'{w:g}' for w in wavelengths)}]"]
+
+
 def main():
     import os
 
@@ -41,9 +51,15 @@ def main():
 
     os.chdir(HERE)
     radius = float(sys.argv[sys.argv.index("--radius") + 1]) if "--radius" in sys.argv else 0.04
-    setting = "_best" if "--best" in sys.argv else "_long" if "--long" in sys.argv else ""
+    setting = next((f"_{name}" for name in ("best", "long", "resonance") if f"--{name}" in sys.argv), "")
+    periods = int(sys.argv[sys.argv.index("--periods") + 1]) if "--periods" in sys.argv else 24
+    wavelengths = [float(w) for w in sys.argv[sys.argv.index("--wavelengths") + 1].split(",")] \
+        if "--wavelengths" in sys.argv else [0.975, 1.05, 1.125, 1.2]
+    dx = sys.argv[sys.argv.index("--dx") + 1] if "--dx" in sys.argv else None
     calibrated = "--calibrated" in sys.argv
-    tag = f"rao_rounded_box_r{round(1e3 * radius)}{setting}" + ("_calibrated" if calibrated else "")
+    tag = f"rao_rounded_box_r{round(1e3 * radius)}{setting}" + (f"{periods}" if setting == "_resonance" and periods != 24
+                                                                 else "") + (f"_dx{round(1e3 * float(dx))}" if dx else "") \
+        + ("_calibrated" if calibrated else "")
     hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
     if not hull.exists():
         hull.parent.mkdir(parents=True, exist_ok=True)
@@ -52,8 +68,9 @@ def main():
     code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
                 "--set", 'body.slip="free-slip"']
-               + {"_best": BEST, "_long": LONG}.get(setting, ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
-               + (["--set", "sweep.calibrate=true"] if calibrated else []))
+               + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(setting, ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
+               + (["--set", "sweep.calibrate=true"] if calibrated else [])
+               + (["--set", f"sph.dx={dx}"] if dx else []))
     if code != 0:
         raise SystemExit(code)
     with open(out / "rao.csv") as fh:
