@@ -282,6 +282,24 @@ def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monke
     assert len(calls) == 2  # the rerun finds both points stored
 
 
+def test_rao_command_flags_points_whose_fit_window_is_not_steady(tmp_path, monkeypatch, capsys):
+    """A point whose fit-window halves disagree (``steady`` false) is marked on its summary line, so that a
+    user knows to raise run.periods; a steady point is not."""
+    import fsiwave.commands.rao as rao_command
+    from fsiwave.cli import main
+
+    def flagged(point, *args, **kwargs):
+        return {**_fake_point(point, *args, **kwargs), "steady": point.wavelength > 1.0}
+
+    monkeypatch.setattr(rao_command, "run_rao_point", flagged)
+    scene = tmp_path / "box.toml"
+    scene.write_text(REDUCED.replace("wavelengths = [1.8]", "wavelengths = [0.9, 1.8]"))
+    assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
+    lines = [line for line in capsys.readouterr().out.splitlines() if line.startswith("pedal")]
+    assert len(lines) == 2
+    assert "not steady" in lines[0] and "not steady" not in lines[1]
+
+
 def test_narrow_relaxation_zone_is_warned_about():
     """The 2 m tank of the box sweep leaves 0.9 m of zone at λ = 1.2 m (warned: its heave exciting force
     came out 18 % low); the 4.8 m tank leaves 3.3 m (no warning)."""
