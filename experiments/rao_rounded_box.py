@@ -57,9 +57,9 @@ def main():
         if "--wavelengths" in sys.argv else [0.975, 1.05, 1.125, 1.2]
     dx = sys.argv[sys.argv.index("--dx") + 1] if "--dx" in sys.argv else None
     calibrated = "--calibrated" in sys.argv
-    tag = f"rao_rounded_box_r{round(1e3 * radius)}{setting}" + (f"{periods}" if setting == "_resonance" and periods != 24
-                                                                 else "") + (f"_dx{round(1e3 * float(dx))}" if dx else "") \
-        + ("_calibrated" if calibrated else "")
+    suffix = setting + (str(periods) if setting == "_resonance" and periods != 24 else "")
+    suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + ("_calibrated" if calibrated else "")
+    tag = f"rao_rounded_box_r{round(1e3 * radius)}{suffix}"
     hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
     if not hull.exists():
         hull.parent.mkdir(parents=True, exist_ok=True)
@@ -68,7 +68,8 @@ def main():
     code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
                 "--set", 'body.slip="free-slip"']
-               + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(setting, ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
+               + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(
+                   setting, ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
                + (["--set", "sweep.calibrate=true"] if calibrated else [])
                + (["--set", f"sph.dx={dx}"] if dx else []))
     if code != 0:
