@@ -9,7 +9,8 @@ and fits it like a sweep point (``fit_harmonic`` over the last ``fit`` of ``peri
 to the steady amplitude is what the window alone costs the RAO, for the sharp RAO box and for the box with
 bilges rounded to 0.04 m (``rao_rounded_box.py``), at the sweeps' three run lengths: 8 periods fitted over
 4, 12 over 6 and 24 over 12. Beside it, the same windows on the SPH points' own records (the 36-period
-rounded-box points of ``rao_rounded_box.py --resonance --periods 36`` and the 24-period sharp-box points of
+rounded-box points of ``rao_rounded_box.py --resonance --periods 36``, its 24-period points at dx = 10 mm
+(``--resonance --dx 0.01``) and the 24-period sharp-box points of
 ``rao_box_sweep.py --variant h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24``, where they exist): heave and
 pitch RAO fitted over successive windows, each against the body-free wave over the same window. Writes
 ``results/rao_pitch_buildup.md``.
@@ -27,6 +28,7 @@ RESULTS = HERE / "results"
 WINDOWS = ((8, 4), (12, 6), (24, 12))
 RECORD_WINDOWS = ((6, 12), (12, 18), (18, 24), (24, 30), (30, 36), (12, 24), (18, 36))  # periods from the start
 RECORDS = {"bilges rounded 0.04 m, 36 periods": RESULTS / "rao_rounded_box_r40_resonance36" / "records",
+           "bilges rounded 0.04 m, dx 10 mm, 24 periods": RESULTS / "rao_rounded_box_r40_resonance_dx10" / "records",
            "sharp box, 24 periods": RESULTS / "rao_box_h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24" / "records"}
 RATIOS = (3.0, 3.25, 3.5, 3.75, 4.0, 4.5)
 
