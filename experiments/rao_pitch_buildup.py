@@ -19,11 +19,17 @@ Run: ``cd experiments && python rao_pitch_buildup.py``.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import rao_box_sweep  # noqa: E402
+import rao_rounded_box  # noqa: E402
+
 RESULTS = HERE / "results"
 WINDOWS = ((8, 4), (12, 6), (24, 12))
 RECORD_WINDOWS = ((6, 12), (12, 18), (18, 24), (24, 30), (30, 36), (12, 24), (18, 36))  # periods from the start
@@ -88,23 +94,14 @@ def record_windows() -> list:
 
 
 def main():
-    from fsiwave.analysis.harmonics import fit_harmonic
-    from fsiwave.bodies.hullforms import prism_mesh, rounded_box_outline
-    from fsiwave.theory.bem2d import section_rao
-
     import os
 
-    os.chdir(HERE)
-    rounded = HERE / "hulls_rao" / "rounded_box_030_r40.stl"
-    if not rounded.exists():
-        rounded.parent.mkdir(parents=True, exist_ok=True)
-        prism_mesh(rounded_box_outline(0.3, 0.16, 0.04, arc_points=16), 0.12).export(rounded)
-    sharp = HERE / "hulls_rao" / "box_030.stl"
-    if not sharp.exists():
-        from fsiwave.bodies.hullforms import box_mesh
+    from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.theory.bem2d import section_rao
 
-        sharp.parent.mkdir(parents=True, exist_ok=True)
-        box_mesh(0.3, 0.12, 0.16).export(sharp)
+    os.chdir(HERE)
+    rao_box_sweep.ensure_hull()
+    sharp, rounded = rao_box_sweep.HULL, rao_rounded_box.rounded_hull(0.04)
     header = "| hull | λ/L | ω (rad/s) | damping ratio B55 / (2ω(I55 + A55)) | " + " | ".join(
         f"fitted / steady, {p} periods over the last {f}" for p, f in WINDOWS) + " |"
     lines = [header, "|" + "---|" * (4 + len(WINDOWS))]

@@ -43,10 +43,21 @@ def resonance(periods: int, wavelengths=(0.975, 1.05, 1.125, 1.2)) -> list:
                        "--set", f"sweep.wavelengths=[{', '.join(f'{w:g}' for w in wavelengths)}]"]
 
 
+def rounded_hull(radius: float) -> Path:
+    """The rounded-bilge box's STL (0.3 x 0.16 m profile with bilge radius ``radius`` m, 0.12 m across),
+    written under ``hulls_rao/`` if it is missing."""
+    from fsiwave.bodies.hullforms import prism_mesh, rounded_box_outline
+
+    hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
+    if not hull.exists():
+        hull.parent.mkdir(parents=True, exist_ok=True)
+        prism_mesh(rounded_box_outline(0.3, 0.16, radius, arc_points=16), 0.12).export(hull)
+    return hull
+
+
 def main():
     import os
 
-    from fsiwave.bodies.hullforms import prism_mesh, rounded_box_outline
     from fsiwave.cli import main as cli
 
     os.chdir(HERE)
@@ -60,10 +71,7 @@ def main():
     suffix = setting + (str(periods) if setting == "_resonance" and periods != 24 else "")
     suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + ("_calibrated" if calibrated else "")
     tag = f"rao_rounded_box_r{round(1e3 * radius)}{suffix}"
-    hull = HERE / "hulls_rao" / f"rounded_box_030_r{round(1e3 * radius)}.stl"
-    if not hull.exists():
-        hull.parent.mkdir(parents=True, exist_ok=True)
-        prism_mesh(rounded_box_outline(0.3, 0.16, radius, arc_points=16), 0.12).export(hull)
+    hull = rounded_hull(radius)
     out = RESULTS / tag
     code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
