@@ -189,23 +189,27 @@ def run_sweeps(methods=("pedal", "paddle")):
             raise SystemExit(code)
 
 
-def collect():
-    """Every stored point, re-analysed from its records with the current analysis (the JSON rows were
-    computed by the code of the day they ran); a point without records keeps its JSON row."""
+def stored_rows(out: Path) -> list:
+    """Every point stored in the sweep folder ``out``, re-analysed from its records with the current analysis
+    (the JSON rows were computed by the code of the day they ran); a point without records keeps its JSON row."""
     from fsiwave.commands.rao import analyse_point
 
     rows = []
-    for method, (out, _) in SWEEPS.items():
-        for path in sorted((out / "points").glob("*.json")) if (out / "points").exists() else []:
-            record = out / "records" / f"{path.stem}.npz"
-            if record.exists():
-                with np.load(record) as data:
-                    records = {k: data[k] for k in data.files if not k.startswith("fig_")}
-                    figures = {k[4:]: data[k].item() for k in data.files if k.startswith("fig_")}
-                rows.append(analyse_point(records, figures))
-            else:
-                rows.append(json.loads(path.read_text())["result"])
+    for path in sorted((out / "points").glob("*.json")) if (out / "points").exists() else []:
+        record = out / "records" / f"{path.stem}.npz"
+        if record.exists():
+            with np.load(record) as data:
+                records = {k: data[k] for k in data.files if not k.startswith("fig_")}
+                figures = {k[4:]: data[k].item() for k in data.files if k.startswith("fig_")}
+            rows.append(analyse_point(records, figures))
+        else:
+            rows.append(json.loads(path.read_text())["result"])
     return rows
+
+
+def collect():
+    """Every stored point of the variant's sweeps (:func:`stored_rows`)."""
+    return [row for out, _ in SWEEPS.values() for row in stored_rows(out)]
 
 
 def wrap(deg):

@@ -9,14 +9,17 @@ reference of the same rounded section. Potential flow has no separation, so if t
 (docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
-Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX]``
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both]``
 (``--dx``: particle spacing DX m instead of 0.02; names get ``_dx<mm>``)
-(``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``).
+(``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``)
+(``--method``: which wavemakers, default pedal; the paddle points go into the same folder, so a pedal sweep
+rerun with ``both`` adds the paddle tank's points beside its stored pedal ones).
 """
 
 from __future__ import annotations
 
 import csv
+import math
 import sys
 from pathlib import Path
 
@@ -55,6 +58,38 @@ def rounded_hull(radius: float) -> Path:
     return hull
 
 
+def error_table(out: Path) -> str:
+    """Markdown table of each SPH point stored in the sweep folder ``out`` against its bem2d reference (the
+    ``rao.csv`` rows at the nearest ω: pedal points against the deep-profile incident wave, paddle points
+    against the Airy wave), with the point's incident wave against its target, the fraction of the radiated
+    wave that came back round the pedal tank, the wave that reaches the body in the body run over the body-free
+    one, and the cost of both of its runs; the points re-analysed from their records."""
+    import rao_box_sweep
+
+    with open(out / "rao.csv") as fh:
+        reference = list(csv.DictReader(fh))
+    reference_of = {"pedal": "bem2d-pedal", "paddle": "bem2d"}
+    points = rao_box_sweep.stored_rows(out)
+    lines = ["| method | λ/L | heave | ref | err % | pitch | ref | err % | incident vs target % | returned % "
+             "| body-run / body-free incident | heave / pitch err % per the body-run wave | particles | particle-steps "
+             "| wall s |", "|" + "---|" * 15]
+    for r in sorted(points, key=lambda r: (r["method"] != "pedal", r["wavelength"])):
+        near = min((p for p in reference if p["method"] == reference_of[r["method"]]),
+                   key=lambda p: abs(float(p["omega"]) - r["omega"]))
+        cells, errors = [r["method"], f"{r['wavelength'] / 0.3:.3g}"], []
+        returned, arriving = r["returned_fraction"], r["incident_body_run_ratio"]  # NaN for paddle points
+        for dof in ("heave", "pitch"):
+            a, b = r[f"{dof}_amplitude"], float(near[f"{dof}_amplitude"])
+            cells += [f"{a:.3g}", f"{b:.3g}", f"{100 * (a / b - 1):+.1f}"]
+            errors.append(f"{100 * (a / arriving / b - 1):+.1f}")
+        cells += [f"{100 * r['incident_error']:+.1f}", "–" if math.isnan(returned) else f"{100 * returned:.1f}",
+                  "–" if math.isnan(arriving) else f"{arriving:.3f}", "–" if math.isnan(arriving) else " / ".join(errors),
+                  f"{r['particles']}", f"{r['particles'] * r['steps'] + r['particles_free'] * r['steps_free']:.3g}",
+                  f"{r['wall_seconds'] + r['wall_seconds_free']:.0f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     import os
 
@@ -68,12 +103,13 @@ def main():
         if "--wavelengths" in sys.argv else [0.975, 1.05, 1.125, 1.2]
     dx = sys.argv[sys.argv.index("--dx") + 1] if "--dx" in sys.argv else None
     calibrated = "--calibrated" in sys.argv
+    method = sys.argv[sys.argv.index("--method") + 1] if "--method" in sys.argv else "pedal"
     suffix = setting + (str(periods) if setting == "_resonance" and periods != 24 else "")
     suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + ("_calibrated" if calibrated else "")
     tag = f"rao_rounded_box_r{round(1e3 * radius)}{suffix}"
     hull = rounded_hull(radius)
     out = RESULTS / tag
-    code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2",
+    code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", method, "--workers", "2",
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
                 "--set", 'body.slip="free-slip"']
                + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(
@@ -82,19 +118,7 @@ def main():
                + (["--set", f"sph.dx={dx}"] if dx else []))
     if code != 0:
         raise SystemExit(code)
-    with open(out / "rao.csv") as fh:
-        rows = list(csv.DictReader(fh))
-    sph = [r for r in rows if r["method"] == "pedal"]
-    ref = [r for r in rows if r["method"] != "pedal"]
-    lines = ["| λ/L | heave | ref | err % | pitch | ref | err % |", "|---|---|---|---|---|---|---|"]
-    for r in sorted(sph, key=lambda r: float(r["wavelength"])):
-        near = min(ref, key=lambda p: abs(float(p["omega"]) - float(r["omega"])))
-        cells = [f"{float(r['wavelength']) / 0.3:.3g}"]
-        for dof in ("heave", "pitch"):
-            a, b = float(r[f"{dof}_amplitude"]), float(near[f"{dof}_amplitude"])
-            cells += [f"{a:.3g}", f"{b:.3g}", f"{100 * (a / b - 1):+.1f}"]
-        lines.append("| " + " | ".join(cells) + " |")
-    text = "\n".join(lines) + "\n"
+    text = error_table(out)
     (RESULTS / f"{tag}_table.md").write_text(text)
     print(text)
 

@@ -378,3 +378,39 @@ def test_pedal_probes_beyond_the_tank_end_are_measured_at_their_periodic_image()
     base = load_config(text=REDUCED)
     assert list(base.with_values({"output.probes_x": measured}).output.probes_x) == pytest.approx(measured)
     assert point_probes("paddle", 3.0, 0.15, k_r, 0.2, 9.0) == ([3.0], [3.0])
+
+
+def test_pedal_point_reports_the_wave_that_reaches_the_body_in_the_body_run():
+    """Synthetic records of a pedal point: a 2 mm wave in the body-free run; in the body run, up-wave of the
+    body, a 2.1 mm right-going wave (the forced wave plus one come back round the tank) and a 1.5 mm wave
+    reflected by the body. Two-probe separation must give back the 2.1 mm (ratio 1.05) while the RAO stays
+    per the body-free 2 mm wave: heave 2.4 mm is 1.2."""
+    from fsiwave.commands.rao import analyse_point, point_probes
+    from fsiwave.theory import dispersion_k
+
+    omega, depth, x_b = 7.0, 0.3, 2.0
+    k_r = float(dispersion_k(omega, depth, 9.81))
+    _, probes = point_probes("pedal", x_b, 0.15, k_r, depth, 4.0)
+    x = np.asarray(probes)
+    t = np.arange(0.0, 12 * 2 * math.pi / omega, 0.01)
+
+    def wave(amplitude, sign, phase=0.0):  # sign +1: travelling towards +x
+        return amplitude * np.cos(sign * k_r * (x[None, :] - x_b) - omega * t[:, None] + phase)
+
+    free = wave(2e-3, 1)
+    body = wave(2.1e-3, 1) + wave(1.5e-3, -1, 0.7)
+    body[:, 3:] = wave(0.4e-3, 1)[:, 3:]  # lee side: transmitted wave only
+    motion = np.zeros((t.size, 6))
+    motion[:, 1] = 2.4e-3 * np.cos(omega * t - 0.3)
+    records = {"free_time": t, "free_eta": free, "body_time": t, "body_eta": body, "motion_time": t,
+               "motion": motion, "fluid_force": np.zeros((t.size, 3)), "fluid_moment": np.zeros((t.size, 3)),
+               "probes_x": x}
+    figures = {"method": "pedal", "omega": omega, "k": k_r, "depth": depth, "body_x": x_b,
+               "window_start": t[-1] / 2, "window_end": t[-1], "k_radiated": k_r, "incident_target": 2e-3,
+               "particles": 1, "steps": 1, "wall_seconds": 0.0, "tank_length": 4.0, "particles_free": 1,
+               "steps_free": 1, "wall_seconds_free": 0.0, "relaxation_half_width": 1.0}
+    row = analyse_point(records, figures)
+    assert row["incident_amplitude"] == pytest.approx(2e-3, rel=1e-3)
+    assert row["incident_body_run"] == pytest.approx(2.1e-3, rel=1e-3)
+    assert row["incident_body_run_ratio"] == pytest.approx(1.05, rel=1e-3)
+    assert row["heave_amplitude"] == pytest.approx(1.2, rel=1e-3)

@@ -28,6 +28,9 @@ One point (SI units):
 - Pedal only: ``returned_fraction``, the amplitude of the body's disturbance (body run minus
   body-free run) that comes back to the body after one trip round the tank, relative to what left
   it, from two-probe incident/reflected separation of the disturbance on each side of the body.
+  ``incident_body_run`` (m): the right-going wave separated from the body run's own records on the up-wave
+  probe pair, i.e. what reaches the body with the body in place; ``incident_body_run_ratio`` is it over the
+  body-free incident amplitude (the RAOs stay per the body-free wave).
 """
 
 from __future__ import annotations
@@ -175,7 +178,8 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     ``free_width`` (m): in a 3D tank with periodic sides, the width of the body-free run (the incident
     wave does not vary across the tank, so a narrower tank measures it at less cost). Returns the
     :class:`~fsiwave.analysis.rao.RAOPoint` columns plus ``incident_target`` (m), ``incident_error``
-    (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m), ``steady``,
+    (measured/target − 1), ``returned_fraction`` (pedal, -), ``radiated_amplitude`` (m),
+    ``incident_body_run`` (pedal, m) and ``incident_body_run_ratio`` (pedal, -), ``steady``,
     ``tank_length``, ``body_x`` (m), ``surge_amplitude`` (|x|/a, -) and ``surge_phase`` (deg; NaN with surge
     held), ``particles_free`` of the body-free run, ``steps_free`` and ``wall_seconds_free`` (s) of the
     body-free runs (both when calibrated), ``calibration_gain`` (with ``sweep.calibrate``: target /
@@ -315,6 +319,7 @@ def analyse_point(records: dict, figures: dict) -> dict:
              "body_x": x_b, "window_start": t0, "window_end": t1, "particles_free": int(f["particles_free"]),
              "steps_free": int(f["steps_free"]), "wall_seconds_free": float(f["wall_seconds_free"]),
              "returned_fraction": math.nan, "radiated_amplitude": math.nan,
+             "incident_body_run": math.nan, "incident_body_run_ratio": math.nan,
              "relaxation_half_width": float(f["relaxation_half_width"]),
              "calibration_gain": float(f.get("calibration_gain", 1.0)),
              "surge_amplitude": float(abs(rao.surge)) if rao.surge is not None else math.nan,
@@ -334,6 +339,12 @@ def analyse_point(records: dict, figures: dict) -> dict:
         outgoing = abs(right.incident) + abs(left.reflected)
         extra["returned_fraction"] = float(returned / outgoing) if outgoing > 0 else math.nan
         extra["radiated_amplitude"] = float(0.5 * outgoing)
+        # The wave that actually reaches the body: the right-going part of the body run's own field on the
+        # up-wave pair (forced wave plus whatever came back round the tank), beside the body-free figure.
+        total = fit_harmonic(records["body_time"], records["body_eta"][:, 1:3], omega, t_start=t0, t_end=t1)
+        arriving = abs(separate_amplitudes(xs[:2], np.asarray(total.complex_amplitude), k_r).incident)
+        extra["incident_body_run"] = float(arriving)
+        extra["incident_body_run_ratio"] = float(arriving / abs(incident))
     row.update(extra)
     return row
 
