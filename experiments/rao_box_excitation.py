@@ -11,7 +11,11 @@ RAO window and divided by the incident amplitude measured without the body; refe
 Writes ``results/rao_box_excitation/`` (the sweep) and ``results/rao_box_excitation.md``; with
 ``--tank-length L`` (m) the pedal tank holds the fewest whole wavelengths reaching L instead of 2 m, the
 relaxation zone grows with it (the body keeps half a wavelength to the zone) and the names get ``_L<L>``.
-Run: ``cd experiments && python rao_box_excitation.py [--tank-length L] [--wavelengths 0.9,1.2]``.
+``--radius R``: the box with its bilges rounded to R m (``rao_rounded_box.py``; reference of the same rounded
+section; names get ``_r<mm>``); ``--dx DX`` (m; ``_dx<mm>``); ``--steepness S`` (H/λ; ``_s<S>``); ``--periods N``
+(run N periods, fit the last N/2; ``_T<N>``).
+Run: ``cd experiments && python rao_box_excitation.py [--tank-length L] [--wavelengths 0.9,1.2] [--radius R]
+[--dx DX] [--steepness S] [--periods N]``.
 """
 
 from __future__ import annotations
@@ -36,17 +40,37 @@ def main():
     from fsiwave.cli import main as cli
     from fsiwave.theory.bem2d import section_rao
 
-    from rao_box_sweep import ensure_hull
+    from rao_box_sweep import HULL, ensure_hull
+    from rao_pitch_buildup import body_inputs
+    from rao_rounded_box import rounded_hull
+
+    def option(name):
+        return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else None
 
     os.chdir(HERE)
     ensure_hull()
     settings, tag = list(SETTINGS), ""
-    if "--tank-length" in sys.argv:
-        length = float(sys.argv[sys.argv.index("--tank-length") + 1])
+    if option("--tank-length"):
+        length = float(option("--tank-length"))
         settings.append(f"tank.length={length}")
         tag = f"_L{length:g}"
-    if "--wavelengths" in sys.argv:
-        settings.append(f"sweep.wavelengths=[{sys.argv[sys.argv.index('--wavelengths') + 1]}]")
+    if option("--wavelengths"):
+        settings.append(f"sweep.wavelengths=[{option('--wavelengths')}]")
+    hull = HULL
+    if option("--radius"):
+        hull = rounded_hull(float(option("--radius")))
+        settings.append(f'body.mesh="{hull.relative_to(HERE)}"')
+        tag += f"_r{round(1e3 * float(option('--radius')))}"
+    if option("--dx"):
+        settings.append(f"sph.dx={option('--dx')}")
+        tag += f"_dx{round(1e3 * float(option('--dx')))}"
+    if option("--steepness"):
+        settings.append(f"sweep.steepness={option('--steepness')}")
+        tag += f"_s{option('--steepness')}"
+    if option("--periods"):
+        periods = float(option("--periods"))
+        settings += [f"run.periods={periods:g}", f"output.fit_periods={periods / 2:g}"]
+        tag += f"_T{periods:g}"
     out = RESULTS / f"rao_box_excitation{tag}"
     args = ["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2", "--quiet"]
     for s in settings:
@@ -54,10 +78,9 @@ def main():
     code = cli(args)
     if code != 0:
         raise SystemExit(code)
-    mass = 1000.0 * 0.3 * 0.08
-    polygon = np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]])
-    lines = ["| λ/L | a_inc (mm) | F_y / a SPH (N/m²) | bem2d | err % | Δφ (°) | M / a SPH (N/m) | bem2d | err % | Δφ (°) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    body = body_inputs(str(hull.relative_to(HERE)))
+    lines = ["| point | λ/L | a_inc (mm) | F_y / a SPH (N/m²) | bem2d | err % | Δφ (°) | M / a SPH (N/m) | bem2d | err % | Δφ (°) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for path in sorted((out / "records").glob("*.npz")):
         with np.load(path) as d:
             omega, t0, t1 = float(d["fig_omega"]), float(d["fig_window_start"]), float(d["fig_window_end"])
@@ -67,10 +90,10 @@ def main():
             moment = fit_harmonic(d["motion_time"], d["fluid_moment"][:, 1], omega, t_start=t0, t_end=t1)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            ref = section_rao(polygon + [0.0, 0.0], omega, 0.3, mass, (0.0, -0.03), mass * (0.3 ** 2 + 0.16 ** 2) / 12,
+            ref = section_rao(body["polygon"], omega, 0.3, body["mass"], body["cog"], body["inertia_pitch"],
                               dofs=("heave", "pitch"), incident="deep")
         a = incident.complex_amplitude
-        cells = [f"{lam / 0.3:.3g}", f"{1e3 * abs(a):.2f}"]
+        cells = [path.stem, f"{lam / 0.3:.3g}", f"{1e3 * abs(a):.2f}"]
         for sph, ref_value in ((force.complex_amplitude / a, ref.exciting_force[1]),
                                (moment.complex_amplitude / a, ref.exciting_force[2])):
             dphi = (math.degrees(np.angle(sph / ref_value)) + 180) % 360 - 180
