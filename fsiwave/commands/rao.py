@@ -326,10 +326,12 @@ def analyse_point(records: dict, figures: dict) -> dict:
              "surge_phase": float(np.degrees(np.angle(rao.surge))) if rao.surge is not None else math.nan}
     if method == "pedal":
         # Disturbance of the body = body run - body-free run at the same probes; separate it on each side.
+        # (the fit is linear in the signal, so the disturbance's amplitudes are the difference of the runs')
         n = min(records["body_time"].size, records["free_time"].size)
-        dist = records["body_eta"][:n, 1:] - records["free_eta"][:n, 1:]
-        fit = fit_harmonic(records["body_time"][:n], dist, omega, t_start=t0, t_end=t1)
-        amps = np.asarray(fit.complex_amplitude)
+        body_amps, free_amps = (np.asarray(fit_harmonic(records["body_time"][:n], records[name][:n, 1:], omega,
+                                                        t_start=t0, t_end=t1).complex_amplitude)
+                                for name in ("body_eta", "free_eta"))
+        amps = body_amps - free_amps
         xs = np.asarray(records["probes_x"][1:], dtype=float)
         k_r = float(f["k_radiated"])
         left = separate_amplitudes(xs[:2], amps[:2], k_r, x_reference=xs[1])
@@ -341,8 +343,7 @@ def analyse_point(records: dict, figures: dict) -> dict:
         extra["radiated_amplitude"] = float(0.5 * outgoing)
         # The wave that actually reaches the body: the right-going part of the body run's own field on the
         # up-wave pair (forced wave plus whatever came back round the tank), beside the body-free figure.
-        total = fit_harmonic(records["body_time"], records["body_eta"][:, 1:3], omega, t_start=t0, t_end=t1)
-        arriving = abs(separate_amplitudes(xs[:2], np.asarray(total.complex_amplitude), k_r).incident)
+        arriving = abs(separate_amplitudes(xs[:2], body_amps[:2], k_r).incident)
         extra["incident_body_run"] = float(arriving)
         extra["incident_body_run_ratio"] = float(arriving / abs(incident))
     row.update(extra)
