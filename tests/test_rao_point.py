@@ -314,6 +314,24 @@ def test_narrow_relaxation_zone_is_warned_about():
         assert not warn_if_narrow_zone(4.8, 1.65, 1.2)
 
 
+def test_relaxation_zone_leaves_the_asked_gap_of_free_water_beyond_each_end_of_the_hull():
+    """The zone is the tank less the hull and sweep.relaxation_gap wavelengths beyond each end: in the
+    3 x 1.8 m tank round a 0.3 m hull, ±1.65 m at the default half wavelength (its two edges 0.9 m from the
+    hull's ends, the zone's centre half a tank from the body's), ±2.1 m at a quarter wavelength; a gap that
+    leaves no room gives no positive half-width, and a negative gap is refused naming the key."""
+    from fsiwave.commands.rao import relaxation_half_width
+    from fsiwave.scenes.config import ConfigError, load_config
+
+    length, half_body, lam = 5.4, 0.15, 1.8
+    assert relaxation_half_width(length, half_body, lam) == pytest.approx(1.65)
+    assert 0.5 * length - relaxation_half_width(length, half_body, lam) - half_body == pytest.approx(0.5 * lam)
+    assert relaxation_half_width(length, half_body, lam, gap=0.25) == pytest.approx(2.1)
+    assert relaxation_half_width(length, half_body, lam, gap=1.5) <= 0.0
+    assert load_config(text=REDUCED).sweep.relaxation_gap == 0.5
+    with pytest.raises(ConfigError, match="sweep.relaxation_gap"):
+        load_config(text=REDUCED, overrides=["sweep.relaxation_gap=-0.1"])
+
+
 def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
     """With its relaxation zone a pedal point's tank holds at least RELAXED_MIN_WAVELENGTHS wavelengths, so
     the zone (tank less hull and one wavelength) is at least a wavelength wide; without the zone the tank

@@ -15,8 +15,8 @@ One point (SI units):
   number m of wavelengths that reaches ``tank.length``, the wavelength nudged so that m λ is a whole
   number of spacings; the body at mid-tank; the tank starts inside the steady pedal wave
   (:func:`fsiwave.scenes.body.start_with_pedal_wave`); a relaxation zone centred half a tank away
-  (±(L/2 − B/2 − λ/2), B the hull length) relaxes the fluid velocity toward the pedal theory's field at
-  rate up to 3ω, so the body's own waves do not circulate. Fit window: the last ``output.fit_periods``
+  (±(L/2 − B/2 − g λ), B the hull length, g = ``sweep.relaxation_gap``, default 1/2) relaxes the fluid
+  velocity toward the pedal theory's field at rate up to 3ω, so the body's own waves do not circulate. Fit window: the last ``output.fit_periods``
   periods.
 - **paddle**: the paddle tank of the config's ``[paddle]``/``[beach]`` sections, the body 2λ (at least
   3h) from the paddle, the absorber behind it; the fit window ends when the wave reflected by the body
@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["add_arguments", "run", "run_rao_point", "analyse_point", "point_config", "reference_points",
-           "write_outputs", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
+           "write_outputs", "relaxation_half_width", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
 
 RELAXATION_RATE = 3.0
 """Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
@@ -155,6 +155,13 @@ def point_probes(method: str, x_b: float, half_body: float, k_r: float, depth: f
     return [x % length for x in probes], probes
 
 
+def relaxation_half_width(length: float, half_body: float, wavelength: float, gap: float = 0.5) -> float:
+    """Half-width (m) of a pedal RAO tank's relaxation zone, centred half a tank from the body: the tank of
+    ``length`` (m) less the hull (half-length ``half_body``, m) and ``gap`` wavelengths (``wavelength``, m;
+    ``sweep.relaxation_gap``) of free water beyond each end of the hull. Zero or less: no room for a zone."""
+    return 0.5 * length - half_body - gap * wavelength
+
+
 def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> bool:
     """Warn (and return True) when a pedal RAO tank of ``length`` (m) leaves a relaxation zone of
     ``half_width`` (m) narrower in all than one ``wavelength`` (m): measured on the 0.3 m box
@@ -220,7 +227,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
 
     zone = 0.0
     if point.method == "pedal" and relaxation:
-        zone = 0.5 * length - half_body - 0.5 * fig["wavelength"]
+        zone = relaxation_half_width(length, half_body, fig["wavelength"], base.sweep.relaxation_gap)
         warn_if_narrow_zone(length, zone, fig["wavelength"])
     zone_centre = (x_b + 0.5 * length) % length
 

@@ -194,6 +194,8 @@ class SweepConfig:
     calibrate: bool = _key(False, "pedal points: run the body-free tank twice, the second time with the wave "
                                   "amplitude scaled by target / measured at the body, so the incident wave meets "
                                   "its target (a wavemaker calibrated on its own measured wave)")
+    relaxation_gap: float = _key(0.5, "pedal points: free water between each end of the hull and the relaxation "
+                                      "zone, in wavelengths")
 
 
 @dataclass(frozen=True)
@@ -420,7 +422,8 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
     _non_negative(config, "wave.amplitude", "tank.width", "wave.omega_bar", "wave.ramp_periods", "sph.alpha", "sph.nu",
                   "sph.delta", "sph.shifting", "sph.c0", "sph.threads", "run.checkpoint_every", "run.seed",
                   "output.sample_dt", "output.snapshot_every", "paddle.stroke", "wave.pedal_diameter", "beach.length",
-                  "beach.strength", "body.mass", "body.draft", "body.release", "body.settle", "sweep.steepness")
+                  "beach.strength", "body.mass", "body.draft", "body.release", "body.settle", "sweep.steepness",
+                  "sweep.relaxation_gap")
     _need(sph.h_factor <= 3.0, "sph.h_factor", f"must be <= 3 (kernel support grows as h_factor^dim), got {sph.h_factor:g}")
     _need(sph.cfl <= 1.0, "sph.cfl", f"must be <= 1, got {sph.cfl:g}")
     _need(sph.delta <= 1.0, "sph.delta", f"must be <= 1, got {sph.delta:g}")
