@@ -13,9 +13,13 @@ Writes ``results/rao_box_excitation/`` (the sweep) and ``results/rao_box_excitat
 relaxation zone grows with it (the body keeps half a wavelength to the zone) and the names get ``_L<L>``.
 ``--radius R``: the box with its bilges rounded to R m (``rao_rounded_box.py``; reference of the same rounded
 section; names get ``_r<mm>``); ``--dx DX`` (m; ``_dx<mm>``); ``--steepness S`` (H/λ; ``_s<S>``); ``--periods N``
-(run N periods, fit the last N/2; ``_T<N>``).
+(run N periods, fit the last N/2; ``_T<N>``). From 18 periods on the ``.md`` adds the heave force fitted over
+successive 6-period windows, and with ``--rao DIR`` (an RAO sweep of the same hull and tank at the same
+wavelengths, e.g. ``results/rao_rounded_box_r40_resonance_dx10``) the heave the uncoupled heave equation
+gives from each window's force with the forced-heave A33, B33 of ``body_radiation.py`` beside the heave
+that sweep's floating body shows over the same window.
 Run: ``cd experiments && python rao_box_excitation.py [--tank-length L] [--wavelengths 0.9,1.2] [--radius R]
-[--dx DX] [--steepness S] [--periods N]``.
+[--dx DX] [--steepness S] [--periods N] [--rao DIR]``.
 """
 
 from __future__ import annotations
@@ -67,8 +71,9 @@ def main():
     if option("--steepness"):
         settings.append(f"sweep.steepness={option('--steepness')}")
         tag += f"_s{option('--steepness')}"
+    periods_run = 8.0  # rao_box.toml's run.periods
     if option("--periods"):
-        periods = float(option("--periods"))
+        periods = periods_run = float(option("--periods"))
         settings += [f"run.periods={periods:g}", f"output.fit_periods={periods / 2:g}"]
         tag += f"_T{periods:g}"
     out = RESULTS / f"rao_box_excitation{tag}"
@@ -100,9 +105,70 @@ def main():
             cells += [f"{abs(sph):.4g}", f"{abs(ref_value):.4g}", f"{100 * (abs(sph) / abs(ref_value) - 1):+.1f}",
                       f"{dphi:+.0f}"]
         lines.append("| " + " | ".join(cells) + " |")
+    if periods_run >= 18:
+        radiation_names = (f"_dx{float(option('--dx') or 0.02):g}_",
+                           f"_r{float(option('--radius')):g}" if option("--radius") else None)
+        lines += ["", *window_table(out, body, option("--rao"), radiation_names)]
     text = "\n".join(lines) + "\n"
     (RESULTS / f"rao_box_excitation{tag}.md").write_text(text)
     print(text)
+
+
+def window_table(out: Path, body: dict, rao_folder: str | None, radiation_names: tuple) -> list:
+    """Markdown rows: the heave exciting force per body-free wave of each point in ``out`` fitted over
+    successive 6-period windows (3 periods apart), against bem2d; with ``rao_folder`` (an RAO sweep of the
+    same hull, tank and wavelengths), beside it the heave the uncoupled heave equation gives from that force
+    and the forced-heave A33, B33 of ``body_radiation.py`` at the same ω (its file names holding
+    ``radiation_names`` = (dx part, bilge-radius part or None for the sharp box), where such a file exists),
+    |z|/a = |F/a| / |C33 − ω² (m + A33) − iω B33|, and the heave RAO the floating body's run measures over
+    the same window."""
+    import json
+
+    from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.theory.bem2d import section_rao
+
+    lines = ["| point | periods | F_y / a | err % vs bem2d | heave / a from F, SPH A33 B33 | heave / a measured |",
+             "|---|---|---|---|---|---|"]
+    for path in sorted((out / "records").glob("*.npz")):
+        with np.load(path) as d:
+            data = {name: d[name] for name in d.files}
+        omega = float(data["fig_omega"])
+        period = 2 * math.pi / omega
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ref = section_rao(body["polygon"], omega, 0.3, body["mass"], body["cog"], body["inertia_pitch"],
+                              dofs=("heave", "pitch"), incident="deep")
+        dx_name, radius_name = radiation_names
+        radiation = next((json.loads(p.read_text()) for p in RESULTS.glob(f"body_radiation_*raobox_w{omega:.4g}_*.json")
+                          if dx_name in p.name and "pitch" not in p.name
+                          and (radius_name in p.name if radius_name else "_r0" not in p.name)), None)
+        # the floating body's point of the same wavelength (file names end _L<λ>)
+        floating = next(Path(rao_folder, "records").glob(f"pedal_*_L{path.stem.split('_L')[-1]}.npz"), None) \
+            if rao_folder is not None else None
+        floating = dict(np.load(floating)) if floating is not None else None
+        end = float(data["motion_time"][-1])
+        for start in range(3, int(end / period) - 5, 3):
+            window = dict(t_start=start * period, t_end=(start + 6) * period)
+            a = fit_harmonic(data["free_time"], data["free_eta"][:, 0], omega, **window).complex_amplitude
+            force = fit_harmonic(data["motion_time"], data["fluid_force"][:, 1], omega, **window).complex_amplitude
+            per_wave = abs(force / a)
+            cells = [path.stem, f"{start}–{start + 6}", f"{per_wave:.4g}",
+                     f"{100 * (per_wave / abs(ref.exciting_force[1]) - 1):+.1f}"]
+            if radiation is not None:
+                impedance = abs(radiation["C33"] - omega ** 2 * (body["mass"] + radiation["sph_A33"])
+                                - 1j * omega * radiation["sph_B33"])
+                cells.append(f"{per_wave / impedance:.3f}")
+            else:
+                cells.append("–")
+            if floating is not None:
+                wave = fit_harmonic(floating["free_time"], floating["free_eta"][:, 0], omega, **window).amplitude
+                heave = fit_harmonic(floating["motion_time"], floating["motion"][:, 1], omega, drift=True,
+                                     **window).amplitude
+                cells.append(f"{heave / wave:.3f}")
+            else:
+                cells.append("–")
+            lines.append("| " + " | ".join(cells) + " |")
+    return lines
 
 
 if __name__ == "__main__":

@@ -9,11 +9,13 @@ reference of the same rounded section. Potential flow has no separation, so if t
 (docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
-Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both]``
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both] [--gap G]``
 (``--dx``: particle spacing DX m instead of 0.02; names get ``_dx<mm>``)
 (``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``)
 (``--method``: which wavemakers, default pedal; the paddle points go into the same folder, so a pedal sweep
-rerun with ``both`` adds the paddle tank's points beside its stored pedal ones).
+rerun with ``both`` adds the paddle tank's points beside its stored pedal ones)
+(``--gap G``: ``sweep.relaxation_gap``, G wavelengths of free water between the hull's ends and the pedal
+tank's relaxation zone instead of 0.5; names get ``_gap<G>``).
 """
 
 from __future__ import annotations
@@ -104,8 +106,10 @@ def main():
     dx = sys.argv[sys.argv.index("--dx") + 1] if "--dx" in sys.argv else None
     calibrated = "--calibrated" in sys.argv
     method = sys.argv[sys.argv.index("--method") + 1] if "--method" in sys.argv else "pedal"
+    gap = sys.argv[sys.argv.index("--gap") + 1] if "--gap" in sys.argv else None
     suffix = setting + (str(periods) if setting == "_resonance" and periods != 24 else "")
-    suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + ("_calibrated" if calibrated else "")
+    suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + (f"_gap{float(gap):g}" if gap else "")
+    suffix += "_calibrated" if calibrated else ""
     tag = f"rao_rounded_box_r{round(1e3 * radius)}{suffix}"
     hull = rounded_hull(radius)
     out = RESULTS / tag
@@ -115,7 +119,8 @@ def main():
                + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(
                    setting, ["--set", "sweep.wavelengths=[0.9, 1.2, 1.5]"])
                + (["--set", "sweep.calibrate=true"] if calibrated else [])
-               + (["--set", f"sph.dx={dx}"] if dx else []))
+               + (["--set", f"sph.dx={dx}"] if dx else [])
+               + (["--set", f"sweep.relaxation_gap={gap}"] if gap else []))
     if code != 0:
         raise SystemExit(code)
     text = error_table(out)
