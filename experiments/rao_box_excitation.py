@@ -86,6 +86,7 @@ def main():
     body = body_inputs(str(hull.relative_to(HERE)))
     lines = ["| point | λ/L | a_inc (mm) | F_y / a SPH (N/m²) | bem2d | err % | Δφ (°) | M / a SPH (N/m) | bem2d | err % | Δφ (°) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    references = {}  # bem2d at each point's ω, for the window table too
     for path in sorted((out / "records").glob("*.npz")):
         with np.load(path) as d:
             omega, t0, t1 = float(d["fig_omega"]), float(d["fig_window_start"]), float(d["fig_window_end"])
@@ -97,6 +98,7 @@ def main():
             warnings.simplefilter("ignore")
             ref = section_rao(body["polygon"], omega, 0.3, body["mass"], body["cog"], body["inertia_pitch"],
                               dofs=("heave", "pitch"), incident="deep")
+        references[path] = ref
         a = incident.complex_amplitude
         cells = [path.stem, f"{lam / 0.3:.3g}", f"{1e3 * abs(a):.2f}"]
         for sph, ref_value in ((force.complex_amplitude / a, ref.exciting_force[1]),
@@ -108,15 +110,15 @@ def main():
     if periods_run >= 18:
         radiation_names = (f"_dx{float(option('--dx') or 0.02):g}_",
                            f"_r{float(option('--radius')):g}" if option("--radius") else None)
-        lines += ["", *window_table(out, body, option("--rao"), radiation_names)]
+        lines += ["", *window_table(references, body, option("--rao"), radiation_names)]
     text = "\n".join(lines) + "\n"
     (RESULTS / f"rao_box_excitation{tag}.md").write_text(text)
     print(text)
 
 
-def window_table(out: Path, body: dict, rao_folder: str | None, radiation_names: tuple) -> list:
-    """Markdown rows: the heave exciting force per body-free wave of each point in ``out`` fitted over
-    successive 6-period windows (3 periods apart), against bem2d; with ``rao_folder`` (an RAO sweep of the
+def window_table(references: dict, body: dict, rao_folder: str | None, radiation_names: tuple) -> list:
+    """Markdown rows: the heave exciting force per body-free wave of each point (``references``: records
+    path -> its bem2d ``SectionRAO``) fitted over successive 6-period windows (3 periods apart); with ``rao_folder`` (an RAO sweep of the
     same hull, tank and wavelengths), beside it the heave the uncoupled heave equation gives from that force
     and the forced-heave A33, B33 of ``body_radiation.py`` at the same ω (its file names holding
     ``radiation_names`` = (dx part, bilge-radius part or None for the sharp box), where such a file exists),
@@ -125,19 +127,14 @@ def window_table(out: Path, body: dict, rao_folder: str | None, radiation_names:
     import json
 
     from fsiwave.analysis.harmonics import fit_harmonic
-    from fsiwave.theory.bem2d import section_rao
 
     lines = ["| point | periods | F_y / a | err % vs bem2d | heave / a from F, SPH A33 B33 | heave / a measured |",
              "|---|---|---|---|---|---|"]
-    for path in sorted((out / "records").glob("*.npz")):
+    for path, ref in references.items():
         with np.load(path) as d:
             data = {name: d[name] for name in d.files}
         omega = float(data["fig_omega"])
         period = 2 * math.pi / omega
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            ref = section_rao(body["polygon"], omega, 0.3, body["mass"], body["cog"], body["inertia_pitch"],
-                              dofs=("heave", "pitch"), incident="deep")
         dx_name, radius_name = radiation_names
         radiation = next((json.loads(p.read_text()) for p in RESULTS.glob(f"body_radiation_*raobox_w{omega:.4g}_*.json")
                           if dx_name in p.name and "pitch" not in p.name
@@ -145,7 +142,9 @@ def window_table(out: Path, body: dict, rao_folder: str | None, radiation_names:
         # the floating body's point of the same wavelength (file names end _L<λ>)
         floating = next(Path(rao_folder, "records").glob(f"pedal_*_L{path.stem.split('_L')[-1]}.npz"), None) \
             if rao_folder is not None else None
-        floating = dict(np.load(floating)) if floating is not None else None
+        if floating is not None:
+            with np.load(floating) as d:
+                floating = {name: d[name] for name in d.files}
         end = float(data["motion_time"][-1])
         for start in range(3, int(end / period) - 5, 3):
             window = dict(t_start=start * period, t_end=(start + 6) * period)

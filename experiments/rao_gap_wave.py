@@ -40,7 +40,8 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
     """Run the body-free tank of the rounded box's pedal RAO point at ``wavelength`` (m); returns its records:
     time (s), eta (n_t, n_probes) (m), probes (m), omega (rad/s), target amplitude (m), body_x, zone_half_width,
     tank_length, half_body (m), particles, steps."""
-    from fsiwave.commands.rao import RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, point_config, relaxation_half_width
+    from fsiwave.commands.rao import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, hull_on_cell_faces, point_config,
+                                      relaxation_half_width)
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import add_pedal_relaxation, hull_half_length, scene_body, start_with_pedal_wave
     from fsiwave.scenes.config import BodyConfig, load_config
@@ -57,8 +58,7 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
     config, fig = point_config(base, SweepPoint("pedal", 0, wavelength=wavelength), RELAXED_MIN_WAVELENGTHS)
     length, lam = config.tank.length, fig["wavelength"]
     half_body = hull_half_length(scene_body(build_scene(config)))
-    # the body centre as run_rao_point places it (hull ends on lattice cell faces)
-    x_b = half_body + round((fig["body_x"] - half_body) / dx) * dx
+    x_b = hull_on_cell_faces(fig["body_x"], half_body, dx)  # where run_rao_point puts it
     probes = [round(float(x), 6) for x in np.arange(0.0, length - 1e-9, lam / 8)]
     scene = start_with_pedal_wave(build_scene(config.replace(body=BodyConfig()).with_values(
         {"output.probes_x": probes})))

@@ -16,8 +16,8 @@ One point (SI units):
   number of spacings; the body at mid-tank; the tank starts inside the steady pedal wave
   (:func:`fsiwave.scenes.body.start_with_pedal_wave`); a relaxation zone centred half a tank away
   (±(L/2 − B/2 − g λ), B the hull length, g = ``sweep.relaxation_gap``, default 1/2) relaxes the fluid
-  velocity toward the pedal theory's field at rate up to 3ω, so the body's own waves do not circulate. Fit window: the last ``output.fit_periods``
-  periods.
+  velocity toward the pedal theory's field at rate up to 3ω, so the body's own waves do not circulate.
+  Fit window: the last ``output.fit_periods`` periods.
 - **paddle**: the paddle tank of the config's ``[paddle]``/``[beach]`` sections, the body 2λ (at least
   3h) from the paddle, the absorber behind it; the fit window ends when the wave reflected by the body
   and re-reflected by the paddle is back at the body (3 x_b / c_g after the ramp's middle) and starts
@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["add_arguments", "run", "run_rao_point", "analyse_point", "point_config", "reference_points",
-           "write_outputs", "relaxation_half_width", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
+           "write_outputs", "relaxation_half_width", "hull_on_cell_faces", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
 
 RELAXATION_RATE = 3.0
 """Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
@@ -155,6 +155,12 @@ def point_probes(method: str, x_b: float, half_body: float, k_r: float, depth: f
     return [x % length for x in probes], probes
 
 
+def hull_on_cell_faces(x_b: float, half_body: float, dx: float) -> float:
+    """The body centre (m) nearest ``x_b`` that puts the hull's ends (half-length ``half_body``, m) on lattice
+    cell faces x = j ``dx``, where carving the hull out of the fluid leaves exactly the cells outside it."""
+    return half_body + round((x_b - half_body) / dx) * dx
+
+
 def relaxation_half_width(length: float, half_body: float, wavelength: float, gap: float = 0.5) -> float:
     """Half-width (m) of a pedal RAO tank's relaxation zone, centred half a tank from the body: the tank of
     ``length`` (m) less the hull (half-length ``half_body``, m) and ``gap`` wavelengths (``wavelength``, m;
@@ -209,9 +215,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
 
     body = scene_body(build_scene(config))
     half_body = hull_half_length(body)
-    # Put the hull's ends on lattice cell faces (x = j dx), where the carving leaves exactly the cells outside.
-    dx = config.sph.dx
-    x_b = half_body + round((x_b - half_body) / dx) * dx
+    x_b = hull_on_cell_faces(x_b, half_body, config.sph.dx)
     config = config.with_values({"body.x": x_b})
     fig["body_x"] = x_b
     free_config = config.replace(body=BodyConfig())
