@@ -9,11 +9,12 @@ reference of the same rounded section. Potential flow has no separation, so if t
 (docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
-Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both] [--gap G]``
+Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both] [--gap G] [--workers N]``
 (``--dx``: particle spacing DX m instead of 0.02; names get ``_dx<mm>``)
 (``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``)
 (``--method``: which wavemakers, default pedal; the paddle points go into the same folder, so a pedal sweep
 rerun with ``both`` adds the paddle tank's points beside its stored pedal ones)
+(``--workers N``: sweep points run at a time, default 2)
 (``--gap G``: ``sweep.relaxation_gap``, G wavelengths of free water between the hull's ends and the pedal
 tank's relaxation zone instead of 0.5; names get ``_gap<G>``).
 """
@@ -108,12 +109,13 @@ def main():
     method = sys.argv[sys.argv.index("--method") + 1] if "--method" in sys.argv else "pedal"
     gap = sys.argv[sys.argv.index("--gap") + 1] if "--gap" in sys.argv else None
     suffix = setting + (str(periods) if setting == "_resonance" and periods != 24 else "")
-    suffix += (f"_dx{round(1e3 * float(dx))}" if dx else "") + (f"_gap{float(gap):g}" if gap else "")
+    suffix += (f"_dx{1e3 * float(dx):g}" if dx else "") + (f"_gap{float(gap):g}" if gap else "")
     suffix += "_calibrated" if calibrated else ""
     tag = f"rao_rounded_box_r{round(1e3 * radius)}{suffix}"
     hull = rounded_hull(radius)
     out = RESULTS / tag
-    code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", method, "--workers", "2",
+    workers = sys.argv[sys.argv.index("--workers") + 1] if "--workers" in sys.argv else "2"
+    code = cli(["rao", "--config", "rao_box.toml", "--out", str(out), "--method", method, "--workers", workers,
                 "--quiet", "--set", f'body.mesh="{hull.relative_to(HERE)}"', "--set", "sph.h_factor=2.0",
                 "--set", 'body.slip="free-slip"']
                + {"_best": BEST, "_long": LONG, "_resonance": resonance(periods, wavelengths)}.get(
