@@ -13,7 +13,8 @@ Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --l
 (``--dx``: particle spacing DX m instead of 0.02; names get ``_dx<mm>``)
 (``--calibrated``: ``sweep.calibrate``, the wavemaker scaled on its body-free wave; names end ``_calibrated``)
 (``--method``: which wavemakers, default pedal; the paddle points go into the same folder, so a pedal sweep
-rerun with ``both`` adds the paddle tank's points beside its stored pedal ones)
+rerun with ``both`` adds the paddle tank's points beside its stored pedal ones; a ``paddle`` run's table is
+``..._paddle_table.md``)
 (``--workers N``: sweep points run at a time, default 2)
 (``--gap G``: ``sweep.relaxation_gap``, G wavelengths of free water between the hull's ends and the pedal
 tank's relaxation zone instead of 0.5; names get ``_gap<G>``).
@@ -66,7 +67,8 @@ def error_table(out: Path) -> str:
     ``rao.csv`` rows at the nearest ω: pedal points against the deep-profile incident wave, paddle points
     against the Airy wave), with the point's incident wave against its target, the fraction of the radiated
     wave that came back round the pedal tank, the wave that reaches the body in the body run over the body-free
-    one, and the cost of both of its runs; the points re-analysed from their records."""
+    one, and the cost of both of its runs; the points re-analysed from their records. Points of a method the
+    folder's last sweep did not run (so ``rao.csv`` holds no reference for it) are left out."""
     import rao_box_sweep
 
     with open(out / "rao.csv") as fh:
@@ -76,7 +78,10 @@ def error_table(out: Path) -> str:
     lines = ["| method | λ/L | heave | ref | err % | pitch | ref | err % | incident vs target % | returned % "
              "| body-run / body-free incident | heave / pitch err % per the body-run wave | particles | particle-steps "
              "| wall s |", "|" + "---|" * 15]
+    referenced = {p["method"] for p in reference}
     for r in sorted(points, key=lambda r: (r["method"] != "pedal", r["wavelength"])):
+        if reference_of[r["method"]] not in referenced:
+            continue
         near = min((p for p in reference if p["method"] == reference_of[r["method"]]),
                    key=lambda p: abs(float(p["omega"]) - r["omega"]))
         cells, errors = [r["method"], f"{r['wavelength'] / 0.3:.3g}"], []
@@ -126,7 +131,7 @@ def main():
     if code != 0:
         raise SystemExit(code)
     text = error_table(out)
-    (RESULTS / f"{tag}_table.md").write_text(text)
+    (RESULTS / f"{tag}{'_paddle' if method == 'paddle' else ''}_table.md").write_text(text)
     print(text)
 
 
