@@ -9,6 +9,10 @@ particle states and surface records are identical with one and two threads, the 
 diagnostic differs by about 1e-16 J/m (a few ulps); see docs/stability.md ("Determinism").
 """
 
+import os
+import subprocess
+import sys
+
 import numba
 import numpy as np
 import pytest
@@ -63,3 +67,38 @@ def test_two_threads_give_the_same_particles_and_diagnostics_to_round_off():
     assert energy_diff <= 1e-13 * float(np.max(energy))
     work_diff = np.abs(one.diagnostics["energy_wall_work"] - two.diagnostics["energy_wall_work"])
     assert float(np.max(work_diff)) <= 1e-12 * float(np.max(np.abs(one.diagnostics["energy_wall_work"])))
+
+
+_RUN_AND_HASH = """
+import hashlib, sys
+from fsiwave.scenes import build_scene
+from fsiwave.scenes.config import load_config
+from fsiwave.simulation import Simulation
+sim = Simulation(build_scene(load_config(overrides=sys.argv[1:])), write=False, progress=False)
+result = sim.run()
+p = sim.solver.particles
+print(hashlib.sha256(p.pos.tobytes() + p.vel.tobytes() + result.eta.tobytes()).hexdigest())
+"""
+
+
+def test_a_run_repeats_bit_for_bit_whether_its_kernels_were_compiled_or_loaded_from_the_cache(tmp_path):
+    """The first process compiles every kernel into an empty cache, the second loads them from it.
+
+    With numba's ``fastmath=True`` (reassociation with contraction and approximate functions) the two
+    differed on this scene (the particle states after 1250 steps; 0.3-0.7 % in the default scene's
+    amplitude), as they did with reassociation plus either of the other two: numba optimises a parallel
+    loop differently when it compiles it in-process and when it loads it from its cache.
+    fsiwave.sph.jit keeps the flag set under which both give the same bits.
+    """
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba-cache"))
+    overrides = TINY + ["sph.threads=1"]
+
+    def digest():
+        out = subprocess.run([sys.executable, "-c", _RUN_AND_HASH, *overrides], env=env, check=True,
+                             capture_output=True, text=True)
+        return out.stdout.strip().splitlines()[-1]
+
+    compiled = digest()
+    assert any((tmp_path / "numba-cache").rglob("*.nbi")), "the first run wrote no cache"
+    loaded = digest()
+    assert compiled == loaded

@@ -30,6 +30,7 @@ import numba
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..sph.jit import jit
 from ..sph.state import BODY, Particles
 
 
@@ -233,7 +234,7 @@ def winding_number(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
                            np.ascontiguousarray(triangles, dtype=np.float64))
 
 
-@numba.njit(cache=True, parallel=True)
+@jit(parallel=True)
 def _winding_number(points, triangles):
     n = points.shape[0]
     out = np.zeros(n)

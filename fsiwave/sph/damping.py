@@ -29,12 +29,13 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
+from .jit import jit
 from .state import FLUID, DrivenGroup
 
 __all__ = ["relax_velocity", "damping_rate", "DampingZone", "SettlingDamping"]
 
 
-@numba.njit(cache=True, parallel=True)
+@jit(parallel=True)
 def relax_velocity(x, v, kind, dt, x_start, length, sigma_max, axis):
     """Multiply the velocity (m/s) of every fluid particle inside the zone by exp(-sigma(x) dt), in place.
 

@@ -8,13 +8,14 @@ Pressures in Pa, densities in kg/m^3, c0 in m/s.
 
 import math
 
-import numba
+from .jit import jit
+
 
 TAIT = 0
 LINEAR = 1
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def eos_pressure(rho, eos, rho0, c0, gamma):
     """Pressure (Pa) of density ``rho`` (kg/m^3) for EOS code ``eos``."""
     if eos == TAIT:
@@ -29,7 +30,7 @@ def eos_pressure(rho, eos, rho0, c0, gamma):
     return c0 * c0 * (rho - rho0)
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def hydrostatic_density(p, eos, rho0, c0, gamma):
     """Density (kg/m^3) at pressure p (Pa) like :func:`eos_density`, by a five-term binomial series when
     |p gamma/(rho0 c0^2)| < 0.05 (relative error < 1e-9), which avoids pow() in per-particle loops."""
@@ -47,7 +48,7 @@ def hydrostatic_density(p, eos, rho0, c0, gamma):
     return eos_density(p, eos, rho0, c0, gamma)
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def eos_density(p, eos, rho0, c0, gamma):
     """Density (kg/m^3) at pressure ``p`` (Pa): the inverse of :func:`eos_pressure` (clamped at 1e-3 rho0)."""
     if eos == TAIT:
@@ -61,7 +62,7 @@ def eos_density(p, eos, rho0, c0, gamma):
     return rho
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def eos_internal_energy(rho, eos, rho0, c0, gamma):
     """Specific elastic energy e(rho) = integral of p/rho^2 drho from rho0 (J/kg), so that d(m e) = -p dV."""
     if eos == TAIT:

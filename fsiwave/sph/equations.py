@@ -26,6 +26,7 @@ import math
 import numba
 
 from .eos import eos_density, eos_pressure
+from .jit import jit
 from .kernels import kernel_f, kernel_sigma, kernel_w
 from .neighbours import min_image
 from .state import BODY, FLUID, MOVING
@@ -33,13 +34,13 @@ from .state import BODY, FLUID, MOVING
 FREE_SLIP = 1
 
 
-@numba.njit(cache=True, inline="always")
+@jit(inline=True)
 def _free_slip(kind_j, slip, body_slip):
     """True when boundary particle j has no viscous wall term (its condition is free slip)."""
     return (body_slip if kind_j == BODY else slip) == FREE_SLIP
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def _pack_continuity(x, v, irho, rho_t, m, kind, work):
     n = x.shape[0]
     for j in numba.prange(n):
@@ -54,7 +55,7 @@ def _pack_continuity(x, v, irho, rho_t, m, kind, work):
         work[j, 8] = 1.0 if kind[j] == FLUID else 0.0
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def _continuity_loop(work, rho, kind, nb_start, nb_list, period, dt, h, kern, dim, delta, c0, eos, rho0,
                      gamma, rho_new, p, drho, grad_scale):
     n = work.shape[0]
@@ -105,7 +106,7 @@ def continuity_pass(x, v, rho, irho, rho_t, m, kind, nb_start, nb_list, period, 
                      gamma, rho_new, p, drho, float(grad_scale))
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def wall_pass(x, v, v_wall, rho, p, kind, acc_w, nb_start, nb_list, period, h, kern, dim, gravity,
               slip, body_slip, eos, rho0, c0, gamma, v_visc, irho):
     """Adami et al. (2012) wall state: pressure p (Pa) and density rho of boundary particles from their
@@ -173,7 +174,7 @@ def wall_pass(x, v, v_wall, rho, p, kind, acc_w, nb_start, nb_list, period, h, k
             v_visc[i, 2] = v_wall[i, 2]
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def _pack_momentum(x, v_visc, irho, p, m, kind, slip, body_slip, work):
     n = x.shape[0]
     for j in numba.prange(n):
@@ -189,7 +190,7 @@ def _pack_momentum(x, v_visc, irho, p, m, kind, slip, body_slip, work):
         work[j, 9] = 1.0 if kind[j] == FLUID else (0.0 if _free_slip(kind[j], slip, body_slip) else 1.0)
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a, grad_scale):
     n = work.shape[0]
     sig = grad_scale * kernel_sigma(kern, dim, h) / (h * h)
@@ -251,7 +252,7 @@ def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, ker
     _momentum_loop(work, kind, nb_start, nb_list, period, h, kern, dim, gravity, alpha, nu, c0, a, float(grad_scale))
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
                         alpha, nu, c0, slip, body_slip, force, grad_scale):
     """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair

@@ -9,10 +9,11 @@ import math
 import numba
 
 from .eos import eos_internal_energy, hydrostatic_density
+from .jit import jit
 from .state import FLUID
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def kick_drift(x, v, a, rho, rho_t, kind, dt, dim, gravity, g_mag, h_ref, eos, rho0, c0, gamma):
     """Half kick v += dt/2 a, drift x += dt v (fluid), and the dynamic density rho_t = rho - rho_H at the
     mid-step height (used by the hydrostatic-consistent density diffusion)."""
@@ -35,7 +36,7 @@ def kick_drift(x, v, a, rho, rho_t, kind, dt, dim, gravity, g_mag, h_ref, eos, r
         rho_t[i] = rho[i] - rho_h
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def kick(v, a, kind, dt, dim):
     """Half kick v += dt/2 a of fluid particles; returns (max |v|^2, max |a|^2, index of a non-finite
     acceleration or -1) over the fluid."""
@@ -62,7 +63,7 @@ def kick(v, a, kind, dt, dim):
     return vmax, amax, bad
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def fluid_energies(x, v, rho, m, kind, dim, gravity, eos, rho0, c0, gamma):
     """Kinetic, potential (m g height, zero at y = 0) and elastic energies (J, per metre in 2D) of the fluid."""
     n = x.shape[0]

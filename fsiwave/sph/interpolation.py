@@ -10,12 +10,13 @@ import math
 import numba
 import numpy as np
 
+from .jit import jit
 from .kernels import kernel_sigma, kernel_w
 from .neighbours import min_image, wrap_cell
 from .state import FLUID
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def _cell_of(pt, lo, length, ncell, period, dim):
     c = np.zeros(3, dtype=np.int64)
     for a in range(dim):
@@ -31,7 +32,7 @@ def _cell_of(pt, lo, length, ncell, period, dim):
     return c
 
 
-@numba.njit(cache=True, error_model="numpy")
+@jit()
 def _column_candidates(px, pz, x, kind, cell_start, lo, length, ncell, period, dim, support, out):
     """Indices of fluid particles whose horizontal distance to the vertical line (px, pz) is below support."""
     pt = np.array([px, 0.0, pz])
@@ -60,7 +61,7 @@ def _column_candidates(px, pz, x, kind, cell_start, lo, length, ncell, period, d
     return cnt
 
 
-@numba.njit(cache=True, error_model="numpy")
+@jit()
 def _colour(y, px, pz, cand, ncand, x, rho, m, period, dim, h, kern, sig):
     s = 0.0
     for k in range(ncand):
@@ -74,7 +75,7 @@ def _colour(y, px, pz, cand, ncand, x, rho, m, period, dim, h, kern, sig):
     return s * sig
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def surface_heights(gx, gz, x, rho, m, kind, cell_start, lo, length, ncell, period, dim, h, kern, dx, out):
     """Highest y (m) where the kernel-summed fluid volume fraction sum_j V_j W crosses 1/2 along each
     vertical line (gx[k], gz[k]); NaN where no fluid is found."""
@@ -115,7 +116,7 @@ def surface_heights(gx, gz, x, rho, m, kind, cell_start, lo, length, ncell, peri
         out[g] = 0.5 * (y_lo + y_hi)
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def probe_points(pts, x, v, rho, p, m, kind, cell_start, lo, length, ncell, period, dim, h, kern,
                  vel_out, p_out):
     """Shepard-normalised kernel interpolation of the fluid velocity (m/s) and pressure (Pa) at points

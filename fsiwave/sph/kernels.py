@@ -16,13 +16,14 @@ F = (dW/dr)/r, which avoids a division by r in the loops.
 
 import math
 
-import numba
+from .jit import jit
+
 
 WENDLAND = 0
 CUBIC = 1
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def kernel_sigma(kern, dim, h):
     """Normalisation factor sigma (1/m^dim) of kernel code ``kern`` in ``dim`` dimensions for smoothing length h (m)."""
     if kern == WENDLAND:
@@ -38,7 +39,7 @@ def kernel_sigma(kern, dim, h):
 # neighbour loops call them for every list entry, and a mispredicted branch costs more than the arithmetic.
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def kernel_w(q, kern):
     """Kernel shape W/sigma at q = r/h (dimensionless, zero for q >= 2)."""
     if kern == WENDLAND:
@@ -50,7 +51,7 @@ def kernel_w(q, kern):
     return 0.25 * a * a * a - b * b * b
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def kernel_f(q, kern):
     """Gradient factor h^2 (dW/dr)/(r sigma) at q = r/h (dimensionless, q > 0); grad W = sigma/h^2 * kernel_f * r_vec."""
     if kern == WENDLAND:

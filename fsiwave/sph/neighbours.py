@@ -18,10 +18,11 @@ import math
 import numba
 import numpy as np
 
+from .jit import jit
 from .state import FLUID
 
 
-@numba.njit(cache=True, inline="always")
+@jit(inline=True)
 def wrap_cell(j, n, periodic):
     """Cell index ``j`` on an axis of ``n`` cells, wrapped round a periodic axis (of at least 3 cells, so that
     no cell is visited twice); -1 for a cell outside a bounded axis."""
@@ -60,7 +61,7 @@ class Grid:
         self.cutoff = cutoff
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def cell_keys(x, keys, lo, length, ncell, period, check, dim):
     """Wrap periodic coordinates into the domain, compute cell keys; return the index of an escaped particle or -1.
 
@@ -99,7 +100,7 @@ def cell_keys(x, keys, lo, length, ncell, period, check, dim):
     return bad
 
 
-@numba.njit(cache=True, error_model="numpy")
+@jit()
 def counting_sort(keys, n_cells, order, cell_start):
     """Stable counting sort: order[k] = index of the k-th particle by cell; cell_start (n_cells+1,) offsets."""
     n = keys.shape[0]
@@ -115,7 +116,7 @@ def counting_sort(keys, n_cells, order, cell_start):
         fill[k] += 1
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
+@jit(inline=True)
 def min_image(r, period):
     """Minimum-image separation component r (m) for an axis of period ``period`` (0 = not periodic)."""
     if period > 0.0:
@@ -126,7 +127,7 @@ def min_image(r, period):
     return r
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, nb_start, nb_list, fill, cap):
     """Count (fill=False) or write (fill=True) the Verlet lists of sorted particles.
 
@@ -177,7 +178,7 @@ def verlet_pass(x, kind, cell_start, keys, ncell, period, cutoff, dim, counts, n
         counts[i] = cnt
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def compact_lists(padded, stride, counts, nb_start, nb_list):
     """Copy fixed-stride lists (``stride`` slots per particle) into the CSR arrays nb_start/nb_list."""
     n = counts.shape[0]
@@ -188,7 +189,7 @@ def compact_lists(padded, stride, counts, nb_start, nb_list):
             nb_list[s + k] = padded[b + k]
 
 
-@numba.njit(cache=True, error_model="numpy")
+@jit()
 def prefix_sum(counts, nb_start):
     """CSR offsets nb_start[0] = 0, nb_start[i+1] = nb_start[i] + counts[i]; returns the total."""
     nb_start[0] = 0
@@ -197,7 +198,7 @@ def prefix_sum(counts, nb_start):
     return nb_start[counts.shape[0]]
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def max_displacement2(x, x_build, lo, length, check, dim):
     """Largest squared displacement (m^2) since the last list build, the index of a particle outside
     the domain on a non-periodic axis (-1 if none) and the index of a non-finite position (-1 if none)."""

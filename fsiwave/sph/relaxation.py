@@ -29,12 +29,13 @@ from typing import Callable
 import numba
 import numpy as np
 
+from .jit import jit
 from .state import FLUID, DrivenGroup
 
 __all__ = ["relax_toward_wave", "relaxation_rate", "RelaxationZone"]
 
 
-@numba.njit(cache=True, parallel=True)
+@jit(parallel=True)
 def relax_toward_wave(x, v, kind, dt, centre, half_width, period_length, sigma_max, y_grid, u_re, u_im, w_re,
                       w_im, k, phase, ramp):
     """Relax fluid velocities (m/s) toward ramp·Re(V(y) e^{i(kx - phase)}) inside the zone, in place.

@@ -27,6 +27,7 @@ import math
 
 import numba
 
+from .jit import jit
 from .kernels import kernel_f, kernel_sigma, kernel_w
 from .neighbours import min_image
 from .state import FLUID
@@ -41,13 +42,13 @@ MAX_SHIFT = 0.1
 """Largest shift in one step, in particle spacings."""
 
 
-@numba.njit(cache=True, inline="always")
+@jit(inline=True)
 def _separation(x, i, j, period):
     """r_ij = r_i - r_j (m), minimum image on the periodic axes x and z."""
     return (min_image(x[i, 0] - x[j, 0], period[0]), x[i, 1] - x[j, 1], min_image(x[i, 2] - x[j, 2], period[2]))
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def surface_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, shepard, normal):
     """Shepard sum (dimensionless) and the unit outward normal -grad C/|grad C| of every fluid particle
     (neighbours of all kinds; boundary particles get sum 1 and a zero normal)."""
@@ -85,7 +86,7 @@ def surface_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, shepard, 
         normal[i, 2] = -g2 * inv
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True, fastmath=True)
+@jit(parallel=True)
 def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepard, normal, shift):
     """Shift (m) of every fluid particle (see the module docstring), ``beta`` = A CFL Ma (dimensionless);
     ``shepard`` and ``normal`` from :func:`surface_pass`. Boundary particles get zero."""
@@ -168,7 +169,7 @@ def shift_pass(x, kind, nb_start, nb_list, period, h, kern, dim, dx, beta, shepa
         shift[i, 2] = d2
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@jit(parallel=True)
 def apply_shift(x, shift, kind):
     """x += shift for fluid particles."""
     n = x.shape[0]
