@@ -43,7 +43,7 @@ def still_tank(mesh, dx: float, length: float, depth: float, x_body: float | Non
                              domain_max=(length, headroom), periodic=(True, False), **smoothing)
     layers = params_probe.wall_layers
     body = body_from_config(mesh, x=x_body, dofs=dofs, dim=2, dx=dx, rho0=RHO0, g=G, n_layers=layers,
-                            h_over_dx=params_probe.h_factor,
+                            h_factor=params_probe.h_factor,
                             tank=((0.0, -depth + dx), (length, headroom)), **body_kwargs)
     body.x = body.x + np.array([0.0, heave_offset, 0.0])
     if pitch_offset:

@@ -79,12 +79,12 @@ def test_body_heavier_than_its_displacement_is_refused():
 def test_body_thinner_than_two_kernel_supports_is_warned_about():
     box = np.array([[-0.1, 0.0], [0.1, 0.0], [0.1, 0.1], [-0.1, 0.1]])  # 0.1 m thick
     with pytest.warns(UserWarning, match="body: the hull is 5.0 particle spacings thick"):
-        body_from_config(box, draft=0.05, dim=2, dx=0.02, h_over_dx=2.0)  # two supports = 8 dx
+        body_from_config(box, draft=0.05, dim=2, dx=0.02, h_factor=2.0)  # two supports = 8 dx
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        body_from_config(box, draft=0.05, dim=2, dx=0.01, h_over_dx=2.0)  # 10 spacings: no warning
+        body_from_config(box, draft=0.05, dim=2, dx=0.01, h_factor=2.0)  # 10 spacings: no warning
 
 
 def test_body_outside_the_tank_is_refused():

@@ -20,14 +20,41 @@ FORBIDDEN = {
 }
 
 
+def _module_name(path):
+    """Dotted name of a source file under the repository root (``fsiwave/sph/eos.py`` -> ``fsiwave.sph.eos``)."""
+    parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
 def _imports(path):
+    """Absolute names of the modules ``path`` imports, relative imports resolved (``from .x import y`` in
+    ``fsiwave/sph/solver.py`` is ``fsiwave.sph.x``; ``from . import y`` yields ``fsiwave.sph.y``)."""
     tree = ast.parse(path.read_text())
+    package = _module_name(path).split(".")
+    if path.name != "__init__.py":
+        package = package[:-1]
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for alias in node.names:
                 yield alias.name
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            yield node.module
+        elif isinstance(node, ast.ImportFrom):
+            if node.level == 0:
+                yield node.module
+                continue
+            base = package[:len(package) - (node.level - 1)]
+            if node.module:
+                yield ".".join(base + [node.module])
+            else:
+                for alias in node.names:
+                    yield ".".join(base + [alias.name])
+
+
+def test_relative_imports_are_resolved():
+    """The scan sees through relative imports, in a module and in a package's ``__init__``."""
+    names = set(_imports(PACKAGE / "sph" / "solver.py"))
+    assert any(n.startswith("fsiwave.sph.") and n != "fsiwave.sph" for n in names), names
+    assert not any(n.startswith(".") for n in names)
+    assert "fsiwave.bodies.hydrostatics" in set(_imports(PACKAGE / "bodies" / "__init__.py"))
 
 
 @pytest.mark.parametrize("layer", sorted(FORBIDDEN))
@@ -49,4 +76,17 @@ def test_matplotlib_only_in_analysis():
         for name in _imports(path):
             if name.split(".")[0] == "matplotlib":
                 offending.append(str(path.relative_to(PACKAGE)))
+    assert not offending, offending
+
+
+def test_numba_flags_have_one_home():
+    """Every kernel is compiled through ``fsiwave.sph.jit.jit``: no other module calls numba's decorators."""
+    offending = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        if path.relative_to(PACKAGE).as_posix() == "sph/jit.py":
+            continue
+        text = path.read_text()
+        for decorator in ("numba.njit", "numba.jit", "from numba import njit", "from numba import jit"):
+            if decorator in text:
+                offending.append(f"{path.relative_to(PACKAGE)}: {decorator}")
     assert not offending, offending

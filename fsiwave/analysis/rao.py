@@ -30,6 +30,7 @@ import numpy as np
 
 from fsiwave.analysis.harmonics import HarmonicFit, fit_harmonic
 from fsiwave.analysis.reflection import ReflectionResult, wavenumber
+from fsiwave.constants import GRAVITY
 
 __all__ = ["RAOPoint", "CSV_COLUMNS", "MotionRAO", "incident_from_probe", "incident_from_separation",
            "motion_rao", "motion_rao_from_columns", "MOTION_COLUMNS", "points_from_section", "write_rao_csv",
@@ -115,7 +116,7 @@ def _incident_k(omega, depth, g, k):
     return float(wavenumber(omega, depth, g))
 
 
-def incident_from_probe(t, eta, probe_x, body_x, omega, depth, g=9.81, t_start=None, t_end=None, k=None):
+def incident_from_probe(t, eta, probe_x, body_x, omega, depth, g=GRAVITY, t_start=None, t_end=None, k=None):
     """Complex incident amplitude (m) at the body centre ``body_x`` (m) from a surface-elevation record
     ``eta`` (m, (n_t,)) at ``probe_x`` (m) of a body-free run of a progressive wave, fitted at ``omega``
     (rad/s) over [t_start, t_end] (s) and moved by e^{ik(x_b - x_p)} with k from depth ``depth`` (m), or
@@ -172,7 +173,7 @@ class MotionRAO:
                         steps=int(steps), wall_seconds=float(wall_seconds))
 
 
-def motion_rao(t, heave, pitch, omega, incident, depth, surge=None, g=9.81, t_start=None, t_end=None,
+def motion_rao(t, heave, pitch, omega, incident, depth, surge=None, g=GRAVITY, t_start=None, t_end=None,
                steady_tolerance=0.05, k=None) -> MotionRAO:
     """RAOs from body-motion histories over the steady window [t_start, t_end] (s).
 
@@ -201,7 +202,7 @@ def motion_rao(t, heave, pitch, omega, incident, depth, surge=None, g=9.81, t_st
         fit_residual=float(max(f.residual for f in fits)), steady=all(bool(f.steady) for f in fits))
 
 
-def motion_rao_from_columns(t, motion, omega, incident, depth, g=9.81, t_start=None, t_end=None,
+def motion_rao_from_columns(t, motion, omega, incident, depth, g=GRAVITY, t_start=None, t_end=None,
                             columns=MOTION_COLUMNS, **kwargs) -> MotionRAO:
     """:func:`motion_rao` from a body-recorder ``motion`` array (n_t, 6) whose columns are named by
     ``columns`` (default x, y, z, roll, pitch, yaw): surge = x, heave = y, pitch = pitch."""

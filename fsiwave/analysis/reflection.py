@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsiwave.analysis.harmonics import fit_harmonic
+from fsiwave.constants import GRAVITY
+from fsiwave.theory.dispersion import dispersion_k
 
 __all__ = ["ReflectionResult", "wavenumber", "separation_quality", "separate_amplitudes",
            "separate_two_probes", "separate_three_probes", "GODA_QUALITY"]
@@ -33,36 +35,15 @@ __all__ = ["ReflectionResult", "wavenumber", "separation_quality", "separate_amp
 GODA_QUALITY = float(np.sin(0.1 * np.pi))
 
 
-def _local_dispersion_k(omega, depth, g):
-    """Finite-depth wavenumber (rad/m) solving ω² = g k tanh(k h), vectorised Newton iteration."""
-    omega = np.asarray(omega, dtype=float)
-    k_deep = omega ** 2 / g
-    # Fenton & McKee (1990) explicit approximation as the starting point (error < 1.5 %)
-    k = k_deep / np.tanh((k_deep * depth) ** 0.75) ** (2.0 / 3.0)
-    for _ in range(50):
-        th = np.tanh(k * depth)
-        f = g * k * th - omega ** 2
-        df = g * th + g * k * depth * (1.0 - th ** 2)
-        step = f / df
-        k = k - step
-        if np.all(np.abs(step) <= 1e-14 * np.abs(k)):
-            break
-    return k
-
-
-def wavenumber(omega, depth, g=9.81):
+def wavenumber(omega, depth, g=GRAVITY):
     """Wavenumber k (rad/m) of linear gravity waves of angular frequency ``omega`` (rad/s) in water of
-    ``depth`` (m), from ω² = g k tanh(k h); uses ``fsiwave.theory.dispersion.dispersion_k`` when that exists."""
+    ``depth`` (m), from ω² = g k tanh(k h) (:func:`fsiwave.theory.dispersion_k`)."""
     if not np.all(np.isfinite(omega)) or np.any(np.asarray(omega) <= 0):
         raise ValueError(f"omega must be positive and finite (rad/s), got {omega}")
     if not np.isfinite(depth) or depth <= 0:
         raise ValueError(f"depth must be positive and finite (m), got {depth}")
     if not np.isfinite(g) or g <= 0:
         raise ValueError(f"g must be positive (m/s²), got {g}")
-    try:
-        from fsiwave.theory.dispersion import dispersion_k
-    except ImportError:  # the shared theory module is optional for this analysis
-        return _local_dispersion_k(omega, depth, g)
     return dispersion_k(omega, depth, g=g)
 
 
@@ -160,7 +141,7 @@ def _separate_records(t, signals, probe_x, omega, depth, g, t_start, t_end, x_re
     return separate_amplitudes(x, fit.complex_amplitude, k, x_reference=x_reference, min_quality=min_quality)
 
 
-def separate_two_probes(t, signals, probe_x, omega, depth, g=9.81, t_start=None, t_end=None,
+def separate_two_probes(t, signals, probe_x, omega, depth, g=GRAVITY, t_start=None, t_end=None,
                         x_reference=0.0, min_quality=0.05) -> ReflectionResult:
     """Goda & Suzuki (1976) separation from two surface-elevation records.
 
@@ -172,7 +153,7 @@ def separate_two_probes(t, signals, probe_x, omega, depth, g=9.81, t_start=None,
                              min_quality, 2)
 
 
-def separate_three_probes(t, signals, probe_x, omega, depth, g=9.81, t_start=None, t_end=None,
+def separate_three_probes(t, signals, probe_x, omega, depth, g=GRAVITY, t_start=None, t_end=None,
                           x_reference=0.0, min_quality=0.05) -> ReflectionResult:
     """Mansard & Funke (1980) least-squares separation from three (or more) surface-elevation records.
 

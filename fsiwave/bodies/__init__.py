@@ -11,7 +11,7 @@ from .hullforms import box_mesh, ship_mesh, wigley_mesh
 from .hydrostatics import (Equilibrium, Hydrostatics, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d,
                            hydrostatics_at_pose)
 from .mesh import count_self_intersections, load_mesh, validate_mesh
-from .particles import BodyParticles, default_layers, lattice_mesh, sample_mesh, sample_polygon
+from .particles import BodyParticles, lattice_mesh, sample_mesh, sample_polygon
 from .recorder import BodyRecorder
 from .rigid import COLUMNS, VELOCITY_COLUMNS, ForcedOscillation, LinearSpring, RigidBody
 from .section import hull_section, validate_polygon
@@ -23,7 +23,7 @@ __all__ = [
     "Equilibrium", "Hydrostatics", "equilibrium_2d", "equilibrium_3d", "hydrostatics_2d", "hydrostatics_3d",
     "hydrostatics_at_pose",
     "count_self_intersections", "load_mesh", "validate_mesh",
-    "BodyParticles", "default_layers", "lattice_mesh", "sample_mesh", "sample_polygon",
+    "BodyParticles", "lattice_mesh", "sample_mesh", "sample_polygon",
     "BodyRecorder", "COLUMNS", "VELOCITY_COLUMNS", "ForcedOscillation", "LinearSpring", "RigidBody",
     "hull_section", "validate_polygon",
 ]

@@ -19,10 +19,12 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
+from ..sph.params import kernel_support, wall_layers
 from .frames import DOF_NAMES, DOFS_2D
-from .hydrostatics import GRAVITY, Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
+from .hydrostatics import Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
 from .mesh import load_mesh
-from .particles import default_layers, lattice_mesh, sample_mesh, sample_polygon
+from .particles import lattice_mesh, sample_mesh, sample_polygon
 from .rigid import LinearSpring, RigidBody
 from .section import hull_section, validate_polygon
 
@@ -125,23 +127,23 @@ def _inertia(mass, radii, default_tensor):
     return inertia
 
 
-def _warn_if_thin(outline, dx: float, h_over_dx: float):
+def _warn_if_thin(outline, dx: float, h_factor: float):
     """Warn when the hull's smallest bounding-box extent is under two kernel supports (2 x 2h): its inner
     boundary particles then see the fluid on both sides, and the wall pressure they take from it (so the
     force on the body) is wrong — measured +8 % on a fixed submerged box five spacings thick at h = 2 dx,
     +0.4 % once it is ten spacings thick (docs/bodies.md)."""
     extents = np.ptp(np.asarray(outline, dtype=float), axis=0) if isinstance(outline, np.ndarray) else outline.extents
     thickness = float(np.min(extents))
-    support = 2.0 * h_over_dx * dx
+    support = kernel_support(h_factor, dx)
     if thickness < 2.0 * support * (1.0 - 1e-6):
         warnings.warn(f"body: the hull is {thickness / dx:.1f} particle spacings thick, less than two kernel "
-                      f"supports ({2 * support / dx:.1f} spacings at h = {h_over_dx:g} dx): the fluid force on it "
-                      f"will be wrong; refine sph.dx to at most {thickness / (4 * h_over_dx):.4g} m", stacklevel=3)
+                      f"supports ({2 * support / dx:.1f} spacings at h = {h_factor:g} dx): the fluid force on it "
+                      f"will be wrong; refine sph.dx to at most {thickness / (4 * h_factor):.4g} m", stacklevel=3)
 
 
 def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs=("heave", "pitch"), spring=None,
-                     dim: int = 2, dx: float = 0.01, rho0: float = 1000.0, *, z: float = 0.0,
-                     radii_of_gyration=None, tank=None, n_layers=None, h_over_dx: float = 1.3, g: float = GRAVITY,
+                     dim: int = 2, dx: float = 0.01, rho0: float = WATER_DENSITY, *, z: float = 0.0,
+                     radii_of_gyration=None, tank=None, n_layers=None, h_factor: float = 1.3, g: float = GRAVITY,
                      prescribed=None, section_axis: str = "z", group: int = 0, name: str | None = None,
                      release_time: float = 0.0, sampling: str = "lattice") -> RigidBody:
     """Build a floating rigid body at its hydrostatic equilibrium, ready to be a solver driven group.
@@ -157,7 +159,7 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
     pitch).  ``spring``: dict DOF -> stiffness or (stiffness, damping).  ``dim``: 2 (centreplane
     section z = 0, or ``section_axis="x"`` for the midship transverse section) or 3.  ``dx``:
     fluid particle spacing (m); ``rho0``: water density (kg/m^3); ``n_layers``: particle
-    layers (default covers 2h at h = ``h_over_dx`` dx); ``radii_of_gyration``: dict roll/pitch/
+    layers (default covers 2h at h = ``h_factor`` dx); ``radii_of_gyration``: dict roll/pitch/
     yaw (m) about G (default: uniform solid); ``tank``: (lo, hi) corners of the fluid domain
     (m) that the body must lie in; ``prescribed``: callable t -> (disp6, vel6, acc6), e.g.
     :class:`ForcedOscillation`; ``release_time``: s the body is held at its initial pose (see
@@ -238,7 +240,7 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
         _check_stability(eq, dofs, dim)
         if sampling not in SAMPLERS:
             raise ValueError(f"sampling: unknown hull sampling {sampling!r} (known: {', '.join(SAMPLERS)})")
-        layout = SAMPLERS[sampling](trimesh_obj, dx, n_layers or default_layers(dx, h_over_dx))
+        layout = SAMPLERS[sampling](trimesh_obj, dx, n_layers or wall_layers(h_factor))
         default_inertia = _solid_inertia(trimesh_obj, mass, cog3)
         outline = trimesh_obj
     else:
@@ -256,10 +258,10 @@ def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs
             mass = rho0 * hydrostatics_2d(polygon, draft, rho=rho0, g=g).volume
         eq = equilibrium_2d(polygon, mass, cog3[:2], rho=rho0, g=g, free_trim="pitch" in dofs)
         _check_stability(eq, dofs, dim)
-        layout = sample_polygon(polygon, dx, n_layers or default_layers(dx, h_over_dx))
+        layout = sample_polygon(polygon, dx, n_layers or wall_layers(h_factor))
         default_inertia = np.diag([0.0, 0.0, 1.0]) * _polygon_polar_inertia(polygon, mass, cog3[:2])
         outline = polygon
-    _warn_if_thin(outline, dx, h_over_dx)
+    _warn_if_thin(outline, dx, h_factor)
 
     inertia = _inertia(mass, radii_of_gyration, default_inertia)
     position = eq.cog_position + np.array([x, 0.0, z if dim == 3 else 0.0])

@@ -39,10 +39,9 @@ import numpy as np
 import trimesh
 from scipy import optimize
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from .frames import attitude_matrix, rotation_z
 
-GRAVITY = 9.81
-"""Default gravitational acceleration, m/s^2."""
 
 
 @dataclass(frozen=True)
@@ -193,7 +192,7 @@ def _assemble(q, cog_tank, rho, g, dim):
 
 
 def hydrostatics_3d(mesh: trimesh.Trimesh, draft: float, heel: float = 0.0, trim: float = 0.0,
-                    cog=(0.0, 0.0, 0.0), rho: float = 1000.0, g: float = GRAVITY) -> Hydrostatics:
+                    cog=(0.0, 0.0, 0.0), rho: float = WATER_DENSITY, g: float = GRAVITY) -> Hydrostatics:
     """Hydrostatics of a closed hull mesh at ``draft`` (m), ``heel`` and ``trim`` (rad).
 
     ``mesh`` is in body axes (tank orientation, metres); ``cog`` is the centre of
@@ -211,7 +210,7 @@ def hydrostatics_3d(mesh: trimesh.Trimesh, draft: float, heel: float = 0.0, trim
     return _assemble(_wetted_integrals_3d(placed, np.asarray(mesh.faces)), cog_tank, rho, g, 3)
 
 
-def hydrostatics_at_pose(mesh_or_polygon, cog, position, rotation, rho: float = 1000.0,
+def hydrostatics_at_pose(mesh_or_polygon, cog, position, rotation, rho: float = WATER_DENSITY,
                          g: float = GRAVITY) -> Hydrostatics:
     """Hydrostatics of a body at a general pose: tank = position + rotation (body - cog).
 
@@ -242,7 +241,7 @@ def polygon_area(polygon: np.ndarray) -> float:
 
 
 def hydrostatics_2d(polygon: np.ndarray, draft: float, trim: float = 0.0, cog=(0.0, 0.0),
-                    rho: float = 1000.0, g: float = GRAVITY) -> Hydrostatics:
+                    rho: float = WATER_DENSITY, g: float = GRAVITY) -> Hydrostatics:
     """Hydrostatics per metre of breadth of a 2D section ``polygon`` (n, 2) in the x-y plane.
 
     The polygon (metres, body axes, either orientation, not closed by repeating the
@@ -330,7 +329,7 @@ def _solve_equilibrium(evaluate, mass, rho, total_volume, height, length, free_h
     return pose, h, full
 
 
-def equilibrium_3d(mesh: trimesh.Trimesh, mass: float, cog, rho: float = 1000.0, g: float = GRAVITY,
+def equilibrium_3d(mesh: trimesh.Trimesh, mass: float, cog, rho: float = WATER_DENSITY, g: float = GRAVITY,
                    free_heel: bool = True, free_trim: bool = True) -> Equilibrium:
     """Solve for the draft, heel and trim at which a hull of ``mass`` (kg) with ``cog`` floats freely.
 
@@ -356,7 +355,7 @@ def equilibrium_3d(mesh: trimesh.Trimesh, mass: float, cog, rho: float = 1000.0,
                        rotation=rotation, anchor=anchor, cog_position=h.cog, residual=full)
 
 
-def equilibrium_2d(polygon: np.ndarray, mass: float, cog, rho: float = 1000.0, g: float = GRAVITY,
+def equilibrium_2d(polygon: np.ndarray, mass: float, cog, rho: float = WATER_DENSITY, g: float = GRAVITY,
                    free_trim: bool = True) -> Equilibrium:
     """Solve for the draft and trim at which a 2D section of ``mass`` per metre (kg/m) floats freely.
 

@@ -30,6 +30,8 @@ import numba
 import numpy as np
 from scipy.spatial import cKDTree
 
+from fsiwave.constants import WATER_DENSITY
+
 from ..sph.jit import jit
 from ..sph.state import BODY, Particles
 
@@ -56,7 +58,7 @@ class BodyParticles:
         """Number of particles."""
         return self.positions.shape[0]
 
-    def to_particles(self, rho0: float = 1000.0, group: int = 0, positions=None, normals=None) -> Particles:
+    def to_particles(self, rho0: float = WATER_DENSITY, group: int = 0, positions=None, normals=None) -> Particles:
         """``Particles`` of kind BODY (density rho0 kg/m^3, mass rho0 dx^dim, normals set, given group index).
 
         ``positions``/``normals`` override the body-frame values (pass the tank-frame
@@ -70,10 +72,6 @@ class BodyParticles:
                          kind=np.full(n, BODY, dtype=np.int32), normal=np.array(nrm, dtype=float),
                          group=np.full(n, group, dtype=np.int32))
 
-
-def default_layers(dx: float, h_over_dx: float = 1.3, support: float = 2.0) -> int:
-    """Number of particle layers whose depth n dx reaches the kernel support ``support`` h (Wendland C2: 2h)."""
-    return int(np.ceil(support * h_over_dx - 1e-9))
 
 
 def _offset_polygon(poly: np.ndarray, distance: float) -> np.ndarray:

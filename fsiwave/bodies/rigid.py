@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from .frames import (DOF_AXIS, DOF_NAMES, DOFS_2D, ROTATIONS, attitude_angles,
                      quaternion_from_matrix, quaternion_from_rotation_vector, quaternion_multiply,
                      quaternion_to_matrix, rotation_vector_from_matrix)
@@ -146,7 +147,7 @@ class RigidBody:
     """
 
     def __init__(self, layout: BodyParticles, cog, mass: float, inertia, position, rotation=None, dim: int = 3,
-                 dofs=None, springs=(), prescribed=None, gravity: float = 9.81, rho0: float = 1000.0,
+                 dofs=None, springs=(), prescribed=None, gravity: float = GRAVITY, rho0: float = WATER_DENSITY,
                  indices=None, group: int = 0, name: str = "body", release_time: float = 0.0):
         if dim not in (2, 3):
             raise ValueError(f"dim: must be 2 or 3, got {dim!r}")

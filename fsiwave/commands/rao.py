@@ -44,6 +44,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
+
 __all__ = ["add_arguments", "run", "run_rao_point", "analyse_point", "point_config", "reference_points",
            "write_outputs", "relaxation_half_width", "hull_on_cell_faces", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
 
@@ -54,7 +56,6 @@ RELAXED_MIN_WAVELENGTHS = 3
 wavelength around it, is then at least a wavelength wide for hulls up to λ long. Measured on the 0.3 m box
 (docs/rao.md): a zone of 0.75 λ returns enough of the scattered wave to put the heave exciting force
 18 % low, one of 1.8–2.75 λ gets it within 5 %."""
-G = 9.81
 
 
 def add_arguments(parser):
@@ -82,18 +83,19 @@ def point_config(base, point, min_wavelengths: int = 1):
     probes (x of the incident probe and of the separation probes, m). A pedal tank holds the fewest whole
     wavelengths reaching ``tank.length``, and at least ``min_wavelengths``. Raises ConfigError naming a key."""
     from fsiwave.scenes.config import ConfigError
-    from fsiwave.theory import dispersion_k, group_speed
+    from fsiwave.theory import dispersion_k, dispersion_omega, group_speed
 
     tank, sph, sweep = base.tank, base.sph, base.sweep
     dx, h = sph.dx, tank.depth
     if point.method == "pedal":
-        lam0 = point.wavelength if point.wavelength is not None else G * point.period ** 2 / (2 * math.pi)
+        lam0 = point.wavelength if point.wavelength is not None else \
+            2 * math.pi / float(dispersion_k(2 * math.pi / point.period, math.inf))
         m = max(1, min_wavelengths, math.ceil(tank.length / lam0 - 1e-9))
         n_cells = max(4 * m, round(m * lam0 / dx))
         length = n_cells * dx
         lam = length / m
         k = 2 * math.pi / lam
-        omega = math.sqrt(G * k)
+        omega = float(dispersion_omega(k, math.inf))
         x_b = 0.5 * length
         values = {"tank.kind": "pedal", "tank.length": length, "wave.wavelength": lam,
                   "wave.amplitude": 0.5 * sweep.steepness * lam, "wave.omega_bar": 1.0, "wave.mode": "deep-water",
@@ -104,13 +106,13 @@ def point_config(base, point, min_wavelengths: int = 1):
         if point.wavelength is not None:
             lam = point.wavelength
             k = 2 * math.pi / lam
-            omega = math.sqrt(G * k * math.tanh(k * h))
+            omega = float(dispersion_omega(k, h))
         else:
             omega = 2 * math.pi / point.period
-            k = float(dispersion_k(omega, h, G))
+            k = float(dispersion_k(omega, h, GRAVITY))
             lam = 2 * math.pi / k
         period = 2 * math.pi / omega
-        cg = float(group_speed(k, h, G))
+        cg = float(group_speed(k, h, GRAVITY))
         x_b = round(max(2.0 * lam, 3.0 * h) / dx) * dx
         beach = base.beach.length or lam
         length = round((x_b + 0.75 * lam + beach) / dx) * dx
@@ -219,7 +221,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     config = config.with_values({"body.x": x_b})
     fig["body_x"] = x_b
     free_config = config.replace(body=BodyConfig())
-    k_r = float(dispersion_k(omega, h, G))
+    k_r = float(dispersion_k(omega, h, GRAVITY))
     measured, probes = point_probes(point.method, x_b, half_body, k_r, h, length)
     probe_values = {"output.probes_x": measured}
     free_config = free_config.with_values(probe_values)
@@ -252,7 +254,7 @@ def run_rao_point(point, config_text: str, overrides=(), relaxation: bool = True
     gain, steps_free = 1.0, free.steps
     if point.method == "pedal" and base.sweep.calibrate:
         # A linear tank: the wave at the body scales with the forcing, so one rescaled run meets the target.
-        first_wave, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=G, t_start=t0,
+        first_wave, _ = incident_from_probe(free.time, free.eta[:, 0], x_b, x_b, omega, h, g=GRAVITY, t_start=t0,
                                             t_end=t1, k=k)
         gain = float(target / abs(first_wave)) if abs(first_wave) > 0 else math.inf
         if not 0.5 <= gain <= 2.0:  # a wave that far off is a tank problem, not a gain to correct
@@ -313,14 +315,14 @@ def analyse_point(records: dict, figures: dict) -> dict:
     t0, t1 = float(f["window_start"]), float(f["window_end"])
     k_incident = k if method == "pedal" else None
     incident, incident_fit = incident_from_probe(records["free_time"], records["free_eta"][:, 0], x_b, x_b, omega,
-                                                 h, g=G, t_start=t0, t_end=t1, k=k_incident)
+                                                 h, g=GRAVITY, t_start=t0, t_end=t1, k=k_incident)
     grid, motion = records["motion_time"], np.array(records["motion"], dtype=float)
     for j in (1, 4):  # heave (y of G) and pitch
         trend = fit_harmonic(grid, motion[:, j], omega, t_start=t0, t_end=t1, drift=True)
         motion[:, j] -= trend.mean + trend.drift * (grid - trend.t_reference)
     # A held surge (constant x) has no harmonic to fit: leave it out rather than report its 0/0 residual.
     surge = motion[:, 0] if np.ptp(motion[:, 0]) > 1e-12 else None
-    rao = motion_rao(grid, motion[:, 1], motion[:, 4], omega, incident, h, surge=surge, g=G, t_start=t0, t_end=t1,
+    rao = motion_rao(grid, motion[:, 1], motion[:, 4], omega, incident, h, surge=surge, g=GRAVITY, t_start=t0, t_end=t1,
                      k=k_incident)
     row = rao.to_point(method, particles=int(f["particles"]), steps=int(f["steps"]),
                        wall_seconds=float(f["wall_seconds"]), extra_residual=float(incident_fit.residual)).as_row()
@@ -384,7 +386,7 @@ def reference_points(inputs: dict, omegas, depth: float, incident: str, method: 
 
         mesh = inputs["mesh"]
         extent = np.ptp(mesh.vertices, axis=0)
-        shortest = 2 * np.pi / float(dispersion_k(float(np.max(omegas)), depth, G))
+        shortest = 2 * np.pi / float(dispersion_k(float(np.max(omegas)), depth, GRAVITY))
         # Panels a third of the smallest wetted extent: hull_rao's default, a sixth, takes four times the
         # panels and ten times as long for RAOs within 2.6 % of these on the 0.3 m box (docs/rao.md).
         panel = min(min(extent[0], extent[2], -float(mesh.bounds[0, 1])) / 3.0, shortest / 10.0)
@@ -462,7 +464,7 @@ def run(args) -> int:
     for p in points:
         point_config(base, p, min_wavelengths)
     inputs = body_reference_inputs(build_scene(point_config(base, points[0], min_wavelengths)[0]))
-    # The reference is solved with G at x = 0 (z = 0 in 3D): phases refer to the body centre wherever it floats.
+    # The reference is solved with GRAVITY at x = 0 (z = 0 in 3D): phases refer to the body centre wherever it floats.
     three_d = base.tank.dim == 3
     shift = np.array([float(inputs["cog"][0]), 0.0] + ([float(inputs["cog"][2])] if three_d else []))
     inputs["cog"] = inputs["cog"] - shift

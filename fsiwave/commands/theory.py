@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
+
 _DEFAULTS = dict(depth=1.0, wavelength=3.0, omega_bar=1.0, nu=1.0e-6, points=11)
 
 
@@ -38,7 +40,7 @@ def add_arguments(parser):
                         help="target surface amplitude in m: also print the designed bottom orbit")
     parser.add_argument("--points", type=int, default=_DEFAULTS["points"],
                         help="number of depths in the orbit table (default 11)")
-    parser.add_argument("--gravity", type=float, default=9.81, help="gravity in m/s^2 (default 9.81)")
+    parser.add_argument("--gravity", type=float, default=GRAVITY, help=f"gravity in m/s^2 (default {GRAVITY})")
     parser.add_argument("--plot", default=None, metavar="FILE.png", help="draw the orbit shapes through the depth")
 
 

@@ -28,15 +28,15 @@ import math
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from fsiwave.scenes.base import Scene
-from fsiwave.scenes.config import GRAVITY, ConfigError
+from fsiwave.scenes.config import ConfigError
+from fsiwave.sph.params import kernel_support
 from fsiwave.sph.state import FLUID, Particles
 
 __all__ = ["attach_body", "add_pedal_relaxation", "start_with_pedal_wave", "scene_body", "hull_half_length",
-           "body_reference_inputs", "RHO0"]
+           "body_reference_inputs"]
 
-RHO0 = 1000.0
-"""Reference density of water (kg/m^3), as in the tank scenes."""
 MIN_KEEL_GAP_H = 1.25
 """Least water under a hull's keel, in smoothing lengths h (and at least one spacing dx)."""
 
@@ -90,9 +90,9 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     try:
         body = body_from_config(cb.mesh, mass=cb.mass if cb.mass > 0 else None,
                                 draft=None if cb.mass > 0 else cb.draft, cog=tuple(cb.cog) or None, x=cb.x,
-                                dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=RHO0,
+                                dofs=tuple(cb.dofs), spring=cb.spring_stiffness or None, dim=dim, dx=dx, rho0=WATER_DENSITY,
                                 z=0.5 * config.tank.width if dim == 3 else 0.0,  # 3D: on the tank's centreline
-                                n_layers=layers, h_over_dx=config.sph.h_factor, g=GRAVITY, group=group,
+                                n_layers=layers, h_factor=config.sph.h_factor, g=GRAVITY, group=group,
                                 release_time=cb.release, sampling=cb.sampling,
                                 tank=((float(params.domain_min[0]), -h + dx) + ((0.0,) if dim == 3 else ()),
                                       (x_hi, math.inf) + ((config.tank.width,) if dim == 3 else ())))
@@ -136,7 +136,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
         driven.append(grp)
     driven += settling + [body]
 
-    top = float(np.max(solid.pos[:, 1])) + 2 * config.sph.h_factor * dx
+    top = float(np.max(solid.pos[:, 1])) + kernel_support(config.sph.h_factor, dx)
     if top > params.domain_max[1]:
         domain_max = list(params.domain_max)
         domain_max[1] = top
@@ -147,7 +147,7 @@ def attach_body(scene: Scene, record_every: int = 1, body_config=None) -> Scene:
     # the mean-level stations skip the hull's waterline (with a kernel support's margin): the surface there is
     # the hull's, not the water's
     x_hull = solid.pos[:, 0]
-    margin = 2 * config.sph.h_factor * dx
+    margin = kernel_support(config.sph.h_factor, dx)
     level_x = np.asarray(scene.level_x)
     level_x = level_x[(level_x < x_hull.min() - margin) | (level_x > x_hull.max() + margin)]
 

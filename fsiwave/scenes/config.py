@@ -27,17 +27,16 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fsiwave.constants import GRAVITY
 from fsiwave.errors import ConfigError
 
 __all__ = [
     "TankConfig", "WaveConfig", "SPHConfig", "RunConfig", "OutputConfig", "PaddleConfig", "BeachConfig",
     "BodyConfig", "SweepConfig", "Config", "load_config", "parse_toml", "apply_overrides", "parse_set",
     "config_from_dict", "config_to_dict", "dump_toml", "validate", "ConfigError",
-    "BREAKING_STEEPNESS", "KERNELS", "DOF_NAMES", "GRAVITY",
+    "BREAKING_STEEPNESS", "KERNELS", "DOF_NAMES",
 ]
 
-GRAVITY = 9.81
-"""Gravitational acceleration used by every scene (m/s^2)."""
 BREAKING_STEEPNESS = 0.14
 """Miche's limit: a wave of height H breaks when H/λ > 0.14 tanh(kh)."""
 KERNELS = ("wendland", "cubic")

@@ -34,18 +34,16 @@ import warnings
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, TAIT_GAMMA, WATER_DENSITY
 from fsiwave.motions import FlapPaddle, PistonPaddle, Ramp
 from fsiwave.scenes.base import Scene
-from fsiwave.scenes.config import BREAKING_STEEPNESS, GRAVITY, Config, ConfigError
+from fsiwave.scenes.config import BREAKING_STEEPNESS, Config, ConfigError
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed
 from fsiwave.sph.damping import DampingZone
+from fsiwave.sph.params import kernel_support, wall_layers
 
-__all__ = ["build", "paddle_design", "PaddleDesign", "automatic_damping_rate", "RHO0", "TAIT_GAMMA"]
+__all__ = ["build", "paddle_design", "PaddleDesign", "automatic_damping_rate"]
 
-RHO0 = 1000.0
-"""Reference density of water (kg/m^3)."""
-TAIT_GAMMA = 7.0
-"""Exponent of the Tait equation of state used by the paddle tank."""
 SHORT_DAMPING_ZONE = 0.65
 """Damping zones shorter than this many wavelengths are warned about: measured reflection (dx = 10 mm,
 h = 0.24 m, automatic strength) 1.1 % at one wavelength, 4.9 % at 0.67 λ, 13 % at 0.5 λ, 27 % at 0.33 λ."""
@@ -104,13 +102,13 @@ def paddle_design(paddle: str, depth: float, wavelength: float, amplitude: float
     ``stroke`` (m, > 0) whose wave amplitude then follows. ``hinge_height`` (m above the bottom) for a flap.
     Raises ConfigError (naming the config key) for a stroke larger than the depth, a wave above the
     breaking limit H/λ > 0.14 tanh kh, or a hinge outside [0, depth)."""
-    from fsiwave.theory import flap_height_to_stroke, piston_height_to_stroke
+    from fsiwave.theory import dispersion_omega, flap_height_to_stroke, piston_height_to_stroke
 
     if paddle not in ("piston", "flap"):
         raise ConfigError(f"paddle.type: must be 'piston' or 'flap', got {paddle!r}")
     k = 2 * math.pi / wavelength
     kh = k * depth
-    omega = math.sqrt(GRAVITY * k * math.tanh(kh))
+    omega = float(dispersion_omega(k, depth))
     if paddle == "flap":
         if hinge_height < 0:
             raise ConfigError(f"paddle.hinge_height: a hinge below the bottom ({hinge_height:g} m) is outside the "
@@ -162,12 +160,12 @@ def _lattice(x0: float, nx: int, y0: float, ny: int, dx: float) -> np.ndarray:
 
 
 def _boundary(pos: np.ndarray, kind: int, group: int, normal, dx: float) -> Particles:
-    """Boundary particles at ``pos`` (n, 2) m: density RHO0, mass RHO0 dx², the given kind, group and normal."""
+    """Boundary particles at ``pos`` (n, 2) m: the density and mass dx² of water, the given kind, group and normal."""
     n = pos.shape[0]
     normals = np.zeros((n, 2))
     normals[:] = normal
-    return Particles(pos=pos, vel=np.zeros((n, 2)), rho=np.full(n, RHO0), pressure=np.zeros(n),
-                     mass=np.full(n, RHO0 * dx * dx), kind=np.full(n, kind, dtype=np.int32),
+    return Particles(pos=pos, vel=np.zeros((n, 2)), rho=np.full(n, WATER_DENSITY), pressure=np.zeros(n),
+                     mass=np.full(n, WATER_DENSITY * dx * dx), kind=np.full(n, kind, dtype=np.int32),
                      normal=normals, group=np.full(n, group, dtype=np.int32))
 
 
@@ -182,9 +180,8 @@ def build(config: Config) -> Scene:
     h, dx = tank.depth, sph.dx
     design = paddle_design(pad.type, h, wave.wavelength, wave.amplitude, pad.stroke, pad.hinge_height)
     omega, period, stroke = design.omega, design.period, design.stroke
-    smoothing = sph.h_factor * dx
-    support = 2.0 * smoothing
-    layers = int(math.ceil(support / dx - 1e-9))
+    support = kernel_support(sph.h_factor, dx)
+    layers = wall_layers(sph.h_factor)
     plate_layers = max(pad.thickness_layers, layers)
 
     n_fluid_x = int(math.floor(tank.length / dx + 1e-9))
@@ -203,7 +200,7 @@ def build(config: Config) -> Scene:
     n_rows = int(math.ceil((h + top) / dx))
     y_top = -h + n_rows * dx
 
-    fluid = fluid_block((0.0, -h), (length_f, 0.0), dx, RHO0, GRAVITY, 0.0, c0, eos="tait", gamma=TAIT_GAMMA)
+    fluid = fluid_block((0.0, -h), (length_f, 0.0), dx, WATER_DENSITY, GRAVITY, 0.0, c0, eos="tait", gamma=TAIT_GAMMA)
     blocks = []
 
     # Paddle plate behind the face x = 0.
@@ -274,7 +271,7 @@ def build(config: Config) -> Scene:
     x_min = min(x_min, -plate_layers * dx - swing - support)
     y_min = -h - layers * dx - support
     try:
-        params = SPHParams(dim=2, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=RHO0, c0=c0, eos="tait",
+        params = SPHParams(dim=2, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=WATER_DENSITY, c0=c0, eos="tait",
                            gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta,
                            shifting=sph.shifting, gravity=(0.0, -GRAVITY),
                            cfl=sph.cfl, domain_min=(x_min, y_min), domain_max=(x_max, y_top + 4 * support),
@@ -296,7 +293,7 @@ def build(config: Config) -> Scene:
     if probes_x.size == 0:
         step = wave.wavelength / 10.0
         probes_x = np.arange(math.ceil(x_first / step) * step, x_last + 1e-9, step)
-    nu = sph_effective_viscosity(sph.alpha, smoothing, c0, 2) + sph.nu
+    nu = sph_effective_viscosity(sph.alpha, sph.h_factor * dx, c0, 2) + sph.nu
     level_end = length_f - absorber
     n_level = max(8, int(round((level_end - x_first) / (2 * dx))))
     info = {

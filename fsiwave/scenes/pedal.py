@@ -16,18 +16,16 @@ import math
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, TAIT_GAMMA, WATER_DENSITY
 from fsiwave.motions import PedalBottom, Ramp
 from fsiwave.scenes.base import Scene
-from fsiwave.scenes.config import GRAVITY, Config, ConfigError
+from fsiwave.scenes.config import Config, ConfigError
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
+from fsiwave.sph.params import kernel_support, wall_layers
 from fsiwave.sph.eos import density_from_pressure
 
-__all__ = ["build", "drive_frequency", "steady_wave_particles", "RHO0"]
+__all__ = ["build", "drive_frequency", "steady_wave_particles"]
 
-RHO0 = 1000.0
-"""Reference density of water (kg/m^3)."""
-TAIT_GAMMA = 7.0
-"""Exponent of the Tait equation of state used by the pedal tank."""
 
 
 def drive_frequency(config: Config) -> float | None:
@@ -46,7 +44,7 @@ def _with(block: Particles, group: int, normal=None) -> Particles:
 
 
 def steady_wave_particles(particles: Particles, response, k: float, length: float, c0: float,
-                          rho0: float = RHO0, g: float = GRAVITY) -> Particles:
+                          rho0: float = WATER_DENSITY, g: float = GRAVITY) -> Particles:
     """A copy of a resting pedal tank's ``particles`` placed inside the steady linear wave at t = 0.
 
     Every fluid particle, at mean position (x, y) with y clipped to [-h, 0], is displaced by the linear
@@ -81,20 +79,19 @@ def steady_wave_particles(particles: Particles, response, k: float, length: floa
 
 def build(config: Config) -> Scene:
     """Assemble the pedal tank of a validated config: particles, solver parameters, bottom motion, theory."""
-    from fsiwave.theory import PedalDesign, pedal_design, pedal_response, sph_effective_viscosity
+    from fsiwave.theory import PedalDesign, dispersion_omega, pedal_design, pedal_response, sph_effective_viscosity
 
     tank, wave, sph = config.tank, config.wave, config.sph
     dim, h, L, dx = tank.dim, tank.depth, tank.length, sph.dx
     k = config.wave_number
-    smoothing = sph.h_factor * dx
 
     # c0 must not depend on the design (which depends on ν ∝ c0): size it from the target wave speed.
-    omega_guess = drive_frequency(config) or math.sqrt(GRAVITY * k * math.tanh(k * h))
+    omega_guess = drive_frequency(config) or float(dispersion_omega(k, h))
     u_max = 2.0 * wave.amplitude * omega_guess
     # A steady start puts crests and troughs in the initial column that the solver's Mach check measures.
     column = h + (2.0 * wave.amplitude + dx if wave.start == "steady" else 0.0)
     c0 = sph.c0 if sph.c0 > 0 else sound_speed(column, u_max, GRAVITY)
-    nu = sph_effective_viscosity(sph.alpha, smoothing, c0, dim) + sph.nu
+    nu = sph_effective_viscosity(sph.alpha, sph.h_factor * dx, c0, dim) + sph.nu
     still = wave.amplitude == 0 and wave.pedal_diameter == 0
     try:
         # Still water (amplitude 0): a design at a nominal amplitude fixes ω; the orbit is then set to zero.
@@ -115,17 +112,17 @@ def build(config: Config) -> Scene:
     target_amplitude = theory_amplitude if wave.pedal_diameter > 0 else wave.amplitude
     x_b, y_b = (0j, 0j) if still else (complex(design.x_b), complex(design.y_b))
 
-    support = 2.0 * smoothing
-    layers = int(math.ceil(support / dx - 1e-9))
+    support = kernel_support(sph.h_factor, dx)
+    layers = wall_layers(sph.h_factor)
 
     # Fluid lattice: x periodic on [0, L), y in (-h, 0) (z in (0, W) in 3D), hydrostatic density.
     z_extent = ((0.0,), (tank.width,)) if dim == 3 else ((), ())
-    fluid = fluid_block((0.0, -h) + z_extent[0], (L, 0.0) + z_extent[1], dx, RHO0, GRAVITY, 0.0, c0,
+    fluid = fluid_block((0.0, -h) + z_extent[0], (L, 0.0) + z_extent[1], dx, WATER_DENSITY, GRAVITY, 0.0, c0,
                         eos="tait", gamma=TAIT_GAMMA)
     # Moving bottom: `layers` rows below y = -h, normals pointing up into the fluid.
     up = np.zeros(dim)
     up[1] = 1.0
-    bottom = _with(wall_block((0.0, -h - layers * dx) + z_extent[0], (L, -h) + z_extent[1], dx, RHO0, kind=MOVING),
+    bottom = _with(wall_block((0.0, -h - layers * dx) + z_extent[0], (L, -h) + z_extent[1], dx, WATER_DENSITY, kind=MOVING),
                    0, up)
     blocks = [fluid, bottom]
 
@@ -136,7 +133,7 @@ def build(config: Config) -> Scene:
             inward = np.zeros(dim)
             inward[2] = nz_sign
             rows = int(math.floor((h + layers * dx + top) / dx + 1e-9))
-            side = wall_block((0.0, -h - layers * dx, z_lo), (L, -h - layers * dx + rows * dx, z_hi), dx, RHO0,
+            side = wall_block((0.0, -h - layers * dx, z_lo), (L, -h - layers * dx + rows * dx, z_hi), dx, WATER_DENSITY,
                               kind=WALL)
             blocks.append(_with(side, -1, inward))
     particles = Particles.concatenate(blocks)
@@ -149,7 +146,7 @@ def build(config: Config) -> Scene:
                          ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate,
                          lattice=wave.bed_lattice if plate == 0 else "material")
     if steady:
-        particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, RHO0, GRAVITY)
+        particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, WATER_DENSITY, GRAVITY)
 
     orbit = max(abs(x_b), abs(y_b))
     y_min = -h - layers * dx - orbit - support
@@ -161,7 +158,7 @@ def build(config: Config) -> Scene:
         domain_min, domain_max = (0.0, y_min, z_lo), (L, top, z_hi)
         periodic, gravity = (True, False, tank.sides == "periodic"), (0.0, -GRAVITY, 0.0)
     try:
-        params = SPHParams(dim=dim, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=RHO0, c0=c0, eos="tait",
+        params = SPHParams(dim=dim, dx=dx, h_factor=sph.h_factor, kernel=sph.kernel, rho0=WATER_DENSITY, c0=c0, eos="tait",
                            gamma=TAIT_GAMMA, alpha=sph.alpha, nu=sph.nu, delta=sph.delta,
                            shifting=sph.shifting, gravity=gravity,
                            cfl=sph.cfl, domain_min=domain_min, domain_max=domain_max, periodic=periodic,

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsiwave.constants import TAIT_GAMMA
+
 from .eos import density_from_pressure
 from .state import FLUID, KIND_NAMES, WALL, Particles
 
@@ -32,7 +34,7 @@ def _lattice(lo, hi, dx, what):
 
 
 def fluid_block(lo, hi, dx: float, rho0: float, g: float, surface_y: float, c0: float, eos: str = "tait",
-                gamma: float = 7.0) -> Particles:
+                gamma: float = TAIT_GAMMA) -> Particles:
     """Lattice of fluid particles filling the box lo..hi (m) with spacing dx (m), centred in their cells.
 
     Density and pressure are hydrostatic below the still level ``surface_y`` (m):

@@ -8,6 +8,8 @@ Pressures in Pa, densities in kg/m^3, c0 in m/s.
 
 import math
 
+from fsiwave.constants import TAIT_GAMMA
+
 from .jit import jit
 
 
@@ -73,7 +75,7 @@ def eos_internal_energy(rho, eos, rho0, c0, gamma):
     return c0 * c0 * (math.log(rho / rho0) + rho0 / rho - 1.0)
 
 
-def density_from_pressure(p, eos: str, rho0: float, c0: float, gamma: float = 7.0):
+def density_from_pressure(p, eos: str, rho0: float, c0: float, gamma: float = TAIT_GAMMA):
     """Vectorised inverse EOS for setup code: density (kg/m^3) at pressure p (Pa) for eos "tait" or "linear"."""
     import numpy as np
 
@@ -85,7 +87,7 @@ def density_from_pressure(p, eos: str, rho0: float, c0: float, gamma: float = 7.
     raise ValueError(f"eos: must be 'tait' or 'linear', got {eos!r}")
 
 
-def pressure_from_density(rho, eos: str, rho0: float, c0: float, gamma: float = 7.0):
+def pressure_from_density(rho, eos: str, rho0: float, c0: float, gamma: float = TAIT_GAMMA):
     """Vectorised EOS for setup and analysis code: pressure (Pa) of density rho (kg/m^3)."""
     import numpy as np
 

@@ -13,6 +13,7 @@ import numpy as np
 from .jit import jit
 from .kernels import kernel_sigma, kernel_w
 from .neighbours import min_image, wrap_cell
+from .params import SUPPORT_IN_H
 from .state import FLUID
 
 
@@ -80,7 +81,7 @@ def surface_heights(gx, gz, x, rho, m, kind, cell_start, lo, length, ncell, peri
     """Highest y (m) where the kernel-summed fluid volume fraction sum_j V_j W crosses 1/2 along each
     vertical line (gx[k], gz[k]); NaN where no fluid is found."""
     sig = kernel_sigma(kern, dim, h)
-    support = 2.0 * h
+    support = SUPPORT_IN_H * h
     n = x.shape[0]
     for g in numba.prange(gx.shape[0]):
         cand = np.empty(n, dtype=np.int64)

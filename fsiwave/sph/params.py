@@ -12,15 +12,30 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, TAIT_GAMMA, WATER_DENSITY
+
 KERNEL_CODES = {"wendland": 0, "cubic": 1}
 """Kernel name -> code used by the compiled loops (Wendland C2, cubic B-spline)."""
 EOS_CODES = {"tait": 0, "linear": 1}
 """Equation-of-state name -> code (Tait/Cole with exponent gamma, or linear p = c0^2 (rho - rho0))."""
 SLIP_CODES = {"no-slip": 0, "free-slip": 1}
 """Wall condition name -> code (Adami et al. 2012 no-slip velocity extrapolation, or free slip)."""
+SUPPORT_IN_H = 2.0
+"""Kernel support radius in smoothing lengths, for both kernels (Wendland C2 and the cubic B-spline)."""
 
 
-def sound_speed(depth: float, u_max: float = 0.0, g: float = 9.81, mach: float = 0.1) -> float:
+def kernel_support(h_factor: float, dx: float) -> float:
+    """Kernel support radius (m) at smoothing length h = ``h_factor`` ``dx`` (dx in m)."""
+    return SUPPORT_IN_H * h_factor * dx
+
+
+def wall_layers(h_factor: float) -> int:
+    """Particle layers of spacing dx that a wall needs to cover the kernel support of a fluid particle next
+    to it, at h = ``h_factor`` dx (3 at 1.3 dx, 4 at 2 dx)."""
+    return int(math.ceil(SUPPORT_IN_H * h_factor - 1e-9))
+
+
+def sound_speed(depth: float, u_max: float = 0.0, g: float = GRAVITY, mach: float = 0.1) -> float:
     """Numerical speed of sound c0 (m/s) for a weakly-compressible scene.
 
     c0 = max(10 sqrt(g depth), u_max / mach): ten times the long-wave speed of a column of
@@ -76,14 +91,14 @@ class SPHParams:
     dx: float = 0.01
     h_factor: float = 1.3
     kernel: str = "wendland"
-    rho0: float = 1000.0
+    rho0: float = WATER_DENSITY
     c0: float = 20.0
     eos: str = "tait"
-    gamma: float = 7.0
+    gamma: float = TAIT_GAMMA
     alpha: float = 0.01
     nu: float = 0.0
     delta: float = 0.1
-    gravity: tuple = (0.0, -9.81)
+    gravity: tuple = (0.0, -GRAVITY)
     cfl: float = 0.25
     domain_min: tuple = (0.0, -0.3)
     domain_max: tuple = (2.0, 0.5)
@@ -149,7 +164,7 @@ class SPHParams:
     @property
     def support(self) -> float:
         """Kernel support radius 2h (m) for both kernels."""
-        return 2.0 * self.smoothing_length
+        return kernel_support(self.h_factor, self.dx)
 
     @property
     def cutoff(self) -> float:
@@ -159,7 +174,7 @@ class SPHParams:
     @property
     def wall_layers(self) -> int:
         """Number of wall-particle layers that cover the kernel support of a fluid particle next to a wall."""
-        return int(math.ceil(self.support / self.dx - 1e-9))
+        return wall_layers(self.h_factor)
 
     @property
     def lattice_gradient_moment(self) -> float:

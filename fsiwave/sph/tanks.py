@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
+
 from .builders import fluid_block, wall_block
 from .params import SPHParams, sound_speed
 from .state import WALL, Particles
@@ -21,8 +23,8 @@ def still_water_tank(dim: int = 2, length: float = 1.0, depth: float = 0.3, widt
     """
     kw = dict(dim=dim, dx=dx)
     kw.update(param_overrides)
-    kw.setdefault("c0", sound_speed(depth, g=9.81))
-    kw.setdefault("gravity", (0.0, -9.81) if dim == 2 else (0.0, -9.81, 0.0))
+    kw.setdefault("c0", sound_speed(depth, g=GRAVITY))
+    kw.setdefault("gravity", (0.0, -GRAVITY) if dim == 2 else (0.0, -GRAVITY, 0.0))
     probe = SPHParams(**{**kw, "domain_min": (0.0,) * dim, "domain_max": (1.0,) * dim,
                          "periodic": (False,) * dim})
     nl = probe.wall_layers
@@ -71,7 +73,7 @@ def dam_break(a: float = 0.1, dx: float = 0.005, tank_length: float | None = Non
     """Collapse of a water column of width ``a`` and height 2a (m) against the back wall x = 0 of a tank of
     ``tank_length`` (default 5a, open top), for comparison with :data:`MARTIN_MOYCE_1952`.
     c0 = sound_speed(2a, u_max = 2 sqrt(2 g a)) (the shallow-water front speed). Returns (Particles, SPHParams)."""
-    g = 9.81
+    g = GRAVITY
     L = 5.0 * a if tank_length is None else tank_length
     kw = dict(dim=2, dx=dx)
     kw.update(param_overrides)

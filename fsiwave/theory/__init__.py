@@ -7,7 +7,6 @@ moves with (chi, zeta) = Re(i x_b e^{i(kx - omega t)}, y_b e^{i(kx - omega t)}).
 
 from fsiwave.theory.airy import AiryWave, airy, airy_deep, orbit_ellipse
 from fsiwave.theory.dispersion import (
-    G_STANDARD,
     dispersion_k,
     dispersion_omega,
     evanescent_wavenumbers,
@@ -45,7 +44,7 @@ from fsiwave.theory.paddles import (
 )
 
 __all__ = [
-    "G_STANDARD", "AiryWave", "airy", "airy_deep", "orbit_ellipse",
+    "AiryWave", "airy", "airy_deep", "orbit_ellipse",
     "dispersion_k", "dispersion_omega", "evanescent_wavenumbers", "group_speed", "phase_speed",
     "wavelength_from_period",
     "PedalGroups", "Theta_bar", "k_bar", "lambda_bar", "omega_bar", "pedal_dimensional", "pedal_groups",

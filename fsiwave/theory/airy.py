@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from fsiwave.theory._validation import real_array, scalar_or_array
-from fsiwave.theory.dispersion import G_STANDARD, group_speed
+from fsiwave.theory.dispersion import group_speed
 
-RHO_WATER = 1000.0
 
 
 @dataclass(frozen=True)
@@ -29,7 +29,7 @@ class AiryWave:
     h: float
     k: float
     amplitude: float
-    g: float = G_STANDARD
+    g: float = GRAVITY
 
     @property
     def deep(self) -> bool:
@@ -106,7 +106,7 @@ class AiryWave:
         """Complex amplitude (m^2/s) of the velocity potential: -i (g a / omega) cosh k(y+h) / cosh kh."""
         return scalar_or_array(-1j * self.g * self.amplitude / self.omega * self._depth_functions(y)[2])
 
-    def pressure(self, y, rho=RHO_WATER):
+    def pressure(self, y, rho=WATER_DENSITY):
         """Complex amplitude (Pa) of the dynamic pressure (total minus hydrostatic) for density ``rho``
         (kg/m^3): rho g a cosh k(y+h) / cosh kh."""
         rho = float(real_array("rho", rho, positive=True))
@@ -141,7 +141,7 @@ class AiryWave:
         return scalar_or_array(np.real(self.u(y) * phase)), scalar_or_array(np.real(self.v(y) * phase))
 
 
-def airy(h, k, amplitude, g=G_STANDARD, deep=False) -> AiryWave:
+def airy(h, k, amplitude, g=GRAVITY, deep=False) -> AiryWave:
     """The linear Airy wave of wavenumber ``k`` (rad/m, > 0) and amplitude ``amplitude`` (m, >= 0) in depth
     ``h`` (m, > 0; ``inf`` means deep water) under gravity ``g`` (m/s^2). ``deep=True`` selects the
     infinite-depth form regardless of ``h`` (the profiles then decay as e^{ky} and omega^2 = g k)."""
@@ -152,7 +152,7 @@ def airy(h, k, amplitude, g=G_STANDARD, deep=False) -> AiryWave:
     return AiryWave(h=np.inf if deep else h, k=k, amplitude=amplitude, g=g)
 
 
-def airy_deep(k, amplitude, g=G_STANDARD) -> AiryWave:
+def airy_deep(k, amplitude, g=GRAVITY) -> AiryWave:
     """The deep-water Airy wave (omega^2 = g k, profiles e^{ky}) of wavenumber ``k`` (rad/m) and amplitude
     ``amplitude`` (m)."""
     return airy(np.inf, k, amplitude, g)

@@ -44,6 +44,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
+
 __all__ = ["SectionRAO", "PanelMesh", "section_rao", "section_mesh", "hydrostatics", "rectangle", "semicircle",
            "influence_matrices", "solve_boundary_problem"]
 
@@ -348,7 +350,7 @@ class SectionRAO:
         return np.abs(self.pitch_per_ka)
 
 
-def hydrostatics(polygon, cog, rho=1000.0, g=9.81):
+def hydrostatics(polygon, cog, rho=WATER_DENSITY, g=GRAVITY):
     """Hydrostatic data of a section at rest (per unit length): dict with ``area`` (m², displaced),
     ``centre_of_buoyancy`` (m, (2,)), ``waterline`` (x_left, x_right) (m) and ``stiffness`` (3, 3) in modes
     (surge, heave, pitch about ``cog``): N/m², N/m, N·m/m per rad as appropriate."""
@@ -377,7 +379,7 @@ def _check_positive(name, value):
         raise ValueError(f"{name} must be positive and finite, got {value}")
 
 
-def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=1000.0, g=9.81, panel_size=None,
+def section_rao(polygon, omega, depth, mass, cog, inertia_pitch, rho=WATER_DENSITY, g=GRAVITY, panel_size=None,
                 panels_per_wavelength=60, truncation=None, growth=1.1, mesh_band=1.5, dofs=MODES,
                 springs=None, incident="airy", tank_length=None) -> SectionRAO:
     """Linear frequency-domain hydrodynamics and RAOs of a freely floating 2D section in finite depth.

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
+
 __all__ = ["HullRAO", "hull_rao", "TANK_MODES"]
 
 TANK_MODES = ("surge", "heave", "sway", "roll", "pitch", "yaw")
@@ -83,7 +85,7 @@ def _check(name, value, positive=True):
 
 
 def hull_rao(mesh, omega, depth: float, mass: float, cog, inertia, *, dofs=("surge", "heave", "pitch"),
-             heading: float = 0.0, springs=None, rho: float = 1000.0, g: float = 9.81,
+             heading: float = 0.0, springs=None, rho: float = WATER_DENSITY, g: float = GRAVITY,
              panel_size: float | None = None) -> HullRAO:
     """Linear radiation, diffraction and RAOs of a freely floating hull in finite depth (Capytaine).
 

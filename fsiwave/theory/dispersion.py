@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
 from fsiwave.theory._validation import broadcast, real_array, scalar_or_array
 
-G_STANDARD = 9.81
 
 # Newton from the Fenton-McKee guess (max error ~1.5 %) reaches round-off in 3-4 steps.
 _MAX_NEWTON_STEPS = 12
@@ -20,7 +20,7 @@ def _check_g(g) -> np.ndarray:
     return real_array("g", g, positive=True)
 
 
-def dispersion_omega(k, h, g=G_STANDARD):
+def dispersion_omega(k, h, g=GRAVITY):
     """Angular frequency omega (rad/s) of a linear gravity wave of wavenumber ``k`` (rad/m, > 0) in depth ``h``
     (m, > 0; ``inf`` for deep water): omega = sqrt(g k tanh(k h)). Broadcasts over array inputs."""
     k = real_array("k", k, positive=True)
@@ -30,7 +30,7 @@ def dispersion_omega(k, h, g=G_STANDARD):
     return scalar_or_array(np.sqrt(g * k * np.tanh(k * h)))
 
 
-def dispersion_k(omega, h, g=G_STANDARD):
+def dispersion_k(omega, h, g=GRAVITY):
     """Wavenumber k (rad/m) solving omega^2 = g k tanh(k h) for angular frequency ``omega`` (rad/s, > 0) and
     depth ``h`` (m, > 0; ``inf`` for deep water). Vectorised Newton iteration on x tanh x = omega^2 h / g
     (x = k h) from the Fenton & McKee (1990) explicit guess; the relative residual is at round-off level
@@ -57,18 +57,18 @@ def dispersion_k(omega, h, g=G_STANDARD):
     return scalar_or_array(k)
 
 
-def wavelength_from_period(period, h, g=G_STANDARD):
+def wavelength_from_period(period, h, g=GRAVITY):
     """Wavelength (m) of the linear wave of period ``period`` (s) in depth ``h`` (m)."""
     period = real_array("period", period, positive=True)
     return scalar_or_array(2.0 * np.pi / np.asarray(dispersion_k(2.0 * np.pi / period, h, g)))
 
 
-def phase_speed(k, h, g=G_STANDARD):
+def phase_speed(k, h, g=GRAVITY):
     """Phase speed omega/k (m/s) of a linear wave of wavenumber ``k`` (rad/m) in depth ``h`` (m)."""
     return scalar_or_array(np.asarray(dispersion_omega(k, h, g)) / np.asarray(k, dtype=float))
 
 
-def group_speed(k, h, g=G_STANDARD):
+def group_speed(k, h, g=GRAVITY):
     """Group speed d(omega)/dk (m/s) = c/2 (1 + 2kh / sinh 2kh) of a linear wave of wavenumber ``k`` (rad/m)
     in depth ``h`` (m; ``inf`` gives c/2)."""
     c = np.asarray(phase_speed(k, h, g))
@@ -78,7 +78,7 @@ def group_speed(k, h, g=G_STANDARD):
     return scalar_or_array(0.5 * c * (1.0 + ratio))
 
 
-def evanescent_wavenumbers(omega, h, n_modes, g=G_STANDARD):
+def evanescent_wavenumbers(omega, h, n_modes, g=GRAVITY):
     """The first ``n_modes`` evanescent wavenumbers k_n (rad/m, n = 1..n_modes) solving
     omega^2 = -g k_n tan(k_n h), one in each interval k_n h in ((n - 1/2) pi, n pi). ``omega`` (rad/s) and
     ``h`` (m, finite) broadcast; the result has the broadcast shape plus a trailing axis of length n_modes.

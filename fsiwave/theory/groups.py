@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
 from fsiwave.theory._validation import broadcast, real_array, scalar_or_array
-from fsiwave.theory.dispersion import G_STANDARD
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class PedalGroups:
     Theta_bar: object
 
 
-def pedal_groups(h, wavelength, omega, nu, g=G_STANDARD) -> PedalGroups:
+def pedal_groups(h, wavelength, omega, nu, g=GRAVITY) -> PedalGroups:
     """The dimensionless groups (k_bar, lambda_bar, omega_bar, theta_bar, Theta_bar) for depth ``h`` (m),
     wavelength ``wavelength`` (m), angular frequency ``omega`` (rad/s) and kinematic viscosity ``nu``
     (m^2/s, >= 0) under gravity ``g`` (m/s^2). Broadcasts over arrays."""
@@ -52,7 +52,7 @@ def lambda_bar(wavelength, h):
     return scalar_or_array(real_array("wavelength", wavelength, positive=True) / real_array("h", h, positive=True))
 
 
-def omega_bar(omega, k, g=G_STANDARD):
+def omega_bar(omega, k, g=GRAVITY):
     """Frequency relative to deep water, omega / sqrt(g k), for ``omega`` (rad/s) and ``k`` (rad/m)."""
     omega = real_array("omega", omega, positive=True)
     k = real_array("k", k, positive=True)
@@ -68,7 +68,7 @@ def theta_bar(nu, k, omega):
     return scalar_or_array(2.0 * nu * k * k / omega)
 
 
-def Theta_bar(nu, h, g=G_STANDARD):
+def Theta_bar(nu, h, g=GRAVITY):
     """Depth-based dimensionless viscosity Theta_bar = 2 nu / sqrt(g h^3) (nu in m^2/s, h in m), independent
     of the wave."""
     nu = real_array("nu", nu, nonnegative=True)
@@ -76,7 +76,7 @@ def Theta_bar(nu, h, g=G_STANDARD):
     return scalar_or_array(2.0 * nu / np.sqrt(real_array("g", g, positive=True) * h**3))
 
 
-def pedal_dimensional(h, lambda_bar, omega_bar, Theta_bar, g=G_STANDARD):
+def pedal_dimensional(h, lambda_bar, omega_bar, Theta_bar, g=GRAVITY):
     """The dimensional (wavelength (m), omega (rad/s), nu (m^2/s)) of a pedal tank of depth ``h`` (m) given its
     dimensionless lambda_bar = lambda/h, omega_bar = omega/sqrt(g k) and Theta_bar = 2 nu / sqrt(g h^3)."""
     h = real_array("h", h, positive=True)

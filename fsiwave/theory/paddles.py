@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
 from fsiwave.theory._validation import broadcast, real_array, scalar_or_array
-from fsiwave.theory.dispersion import G_STANDARD, dispersion_k, evanescent_wavenumbers
+from fsiwave.theory.dispersion import dispersion_k, evanescent_wavenumbers
 
 # The default number of evanescent modes is max(NEAR_FIELD_MODES_MIN, NEAR_FIELD_MODES_PER_KH * k0 h): enough
 # for |eta_N(x) - eta(x)| < 1e-4 |eta_progressive| at every x >= 0 (the paddle face x = 0 converges slowest,
@@ -106,7 +107,7 @@ def _projection_cos(knh, hinge):
 
 
 def paddle_near_field(x, h, omega, stroke, paddle="piston", hinge_height=0.0, n_modes=None,
-                      g=G_STANDARD):
+                      g=GRAVITY):
     """Complex surface-elevation amplitude eta(x) (m) in front of a paddle wavemaker, eta(x, t) =
     Re(eta(x) e^{-i omega t}), at distances ``x`` (m, >= 0) from the paddle in depth ``h`` (m) for angular
     frequency ``omega`` (rad/s) and full stroke ``stroke`` (m) at the still-water level; ``paddle`` is

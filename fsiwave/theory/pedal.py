@@ -25,9 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from fsiwave.theory._validation import broadcast, complex_array, real_array, scalar_or_array
-from fsiwave.theory.airy import RHO_WATER, orbit_ellipse
-from fsiwave.theory.dispersion import G_STANDARD, dispersion_omega
+from fsiwave.theory.airy import orbit_ellipse
+from fsiwave.theory.dispersion import dispersion_omega
 
 PEDAL_MODES = ("deep-water", "free-wave")
 
@@ -134,7 +135,7 @@ class PedalResponse:
         _, dphi, psi, _ = self._fields(y)
         return scalar_or_array(np.asarray(self.omega) * (dphi - 1j * psi))
 
-    def pressure(self, y, rho=RHO_WATER):
+    def pressure(self, y, rho=WATER_DENSITY):
         """Complex amplitude (Pa) of the dynamic pressure p + rho g y = i omega rho phi at depth y (m) for density
         ``rho`` (kg/m^3)."""
         rho = float(real_array("rho", rho, positive=True))
@@ -167,7 +168,7 @@ def _check_pedal_inputs(h, wavelength, omega, nu, g):
     return h, wavelength, omega, nu, g
 
 
-def pedal_response(h, wavelength, omega, nu, x_b, y_b, g=G_STANDARD) -> PedalResponse:
+def pedal_response(h, wavelength, omega, nu, x_b, y_b, g=GRAVITY) -> PedalResponse:
     """Linear response of a channel of depth ``h`` (m) and kinematic viscosity ``nu`` (m^2/s, >= 0) whose no-slip
     bottom moves with (chi, zeta) = Re(i x_b e^{i(kx - omega t)}, y_b e^{i(kx - omega t)}), k = 2 pi /
     ``wavelength`` (m), angular frequency ``omega`` (rad/s), complex orbit amplitudes ``x_b``, ``y_b`` (m).
@@ -219,7 +220,7 @@ def inviscid_pedal_gain(kh, omega_bar):
         return scalar_or_array(1.0 / np.abs(np.cosh(kh) - np.sinh(kh) / omega_bar**2))
 
 
-def pedal_determinant(k, h, omega, nu, g=G_STANDARD):
+def pedal_determinant(k, h, omega, nu, g=GRAVITY):
     """Determinant of the dimensionless 4x4 pedal matrix (unscaled rows) at wavenumber ``k`` (rad/m), depth
     ``h`` (m), possibly complex angular frequency ``omega`` (rad/s) and viscosity ``nu`` (m^2/s). Its zeros in
     complex omega at real k are the free (unforced) viscous gravity waves of the channel."""
@@ -231,7 +232,7 @@ def pedal_determinant(k, h, omega, nu, g=G_STANDARD):
     return scalar_or_array(np.linalg.det(_system_matrix(_groups(k, h, omega, nu, g))))
 
 
-def viscous_free_wave_omega(k, h, nu, g=G_STANDARD, tol=1e-14, max_iter=60):
+def viscous_free_wave_omega(k, h, nu, g=GRAVITY, tol=1e-14, max_iter=60):
     """Complex angular frequency omega (rad/s) of the free viscous gravity wave of wavenumber ``k`` (rad/m) in a
     channel of depth ``h`` (m) with a no-slip bottom and kinematic viscosity ``nu`` (m^2/s): the root of
     ``pedal_determinant`` near the inviscid omega, found by the secant method. The wave decays as
@@ -294,7 +295,7 @@ class PedalDesign:
         return 2.0 * float(major)
 
 
-def pedal_design(h, wavelength, amplitude, omega=None, nu=0.0, mode="deep-water", g=G_STANDARD,
+def pedal_design(h, wavelength, amplitude, omega=None, nu=0.0, mode="deep-water", g=GRAVITY,
                  omega_bar=None) -> PedalDesign:
     """The bottom orbit (x_b, y_b) (m) of a pedal channel of depth ``h`` (m) and viscosity ``nu`` (m^2/s) that
     makes a surface wave of wavelength ``wavelength`` (m) and amplitude ``amplitude`` (m, > 0). ``mode``:
