@@ -20,7 +20,7 @@ import numpy as np
 import trimesh
 
 from fsiwave.constants import GRAVITY, WATER_DENSITY
-from ..sph.params import kernel_support, wall_layers
+from ..sph.params import SPHParams, kernel_support, wall_layers
 from .frames import DOF_NAMES, DOFS_2D
 from .hydrostatics import Equilibrium, equilibrium_2d, equilibrium_3d, hydrostatics_2d, hydrostatics_3d
 from .mesh import load_mesh
@@ -143,7 +143,7 @@ def _warn_if_thin(outline, dx: float, h_factor: float):
 
 def body_from_config(mesh, mass=None, draft=None, cog=None, x: float = 0.0, dofs=("heave", "pitch"), spring=None,
                      dim: int = 2, dx: float = 0.01, rho0: float = WATER_DENSITY, *, z: float = 0.0,
-                     radii_of_gyration=None, tank=None, n_layers=None, h_factor: float = 1.3, g: float = GRAVITY,
+                     radii_of_gyration=None, tank=None, n_layers=None, h_factor: float = SPHParams.h_factor, g: float = GRAVITY,
                      prescribed=None, section_axis: str = "z", group: int = 0, name: str | None = None,
                      release_time: float = 0.0, sampling: str = "lattice") -> RigidBody:
     """Build a floating rigid body at its hydrostatic equilibrium, ready to be a solver driven group.

@@ -57,6 +57,12 @@ class Scene:
     def summary(self) -> str:
         """One line describing the scene (kind, size, particles, drive)."""
         c = self.config
-        return (f"{c.tank.kind} tank {c.tank.dim}D, L = {c.tank.length:g} m, h = {c.tank.depth:g} m, "
+        line = (f"{c.tank.kind} tank {c.tank.dim}D, L = {c.tank.length:g} m, h = {c.tank.depth:g} m, "
                 f"λ = {c.wave.wavelength:g} m, T = {self.period:.4g} s, dx = {c.sph.dx:g} m, "
-                f"{self.particles.n} particles ({self.n_fluid} fluid)")
+                f"h_sml = {c.sph.h_factor:g} dx, {self.particles.n} particles ({self.n_fluid} fluid)")
+        if "settle_time" in self.info:
+            how = "loaded from the cache" if self.info.get("settle_cached") else \
+                f"{self.info['settle_time']:.3g} s, {self.info['settle_steps']} steps"
+            line += (f"; fluid settled ({how}; mean level moved {1e3 * self.info['settle_level_change']:+.3g} mm"
+                     + ("" if self.info.get("settle_converged", True) else ", not converged") + ")")
+        return line

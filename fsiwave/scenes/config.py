@@ -29,6 +29,7 @@ from pathlib import Path
 
 from fsiwave.constants import GRAVITY
 from fsiwave.errors import ConfigError
+from fsiwave.sph.params import SPHParams
 
 __all__ = [
     "TankConfig", "WaveConfig", "SPHConfig", "RunConfig", "OutputConfig", "PaddleConfig", "BeachConfig",
@@ -97,14 +98,16 @@ class SPHConfig:
     """``[sph]``: discretisation and numerical parameters of the SPH solver."""
 
     dx: float = _key(0.01, "initial particle spacing (m)")
-    h_factor: float = _key(1.3, "smoothing length / dx")
-    kernel: str = _key("wendland", "smoothing kernel: wendland (C2) or cubic (B-spline)", choices=KERNELS)
-    alpha: float = _key(0.01, "artificial viscosity coefficient α (acts like ν = α h c0 / 8 in 2D, /10 in 3D)")
+    h_factor: float = _key(SPHParams.h_factor, "smoothing length h / dx")
+    kernel: str = _key(SPHParams.kernel, "smoothing kernel: wendland (C2) or cubic (B-spline)", choices=KERNELS)
+    alpha: float = _key(SPHParams.alpha, "artificial viscosity coefficient α (acts like ν = α h c0 / 8 in 2D, /10 in 3D)")
     nu: float = _key(0.0, "laminar kinematic viscosity (m^2/s), added to the artificial one")
-    delta: float = _key(0.1, "density diffusion coefficient δ")
-    shifting: float = _key(0.0, "particle shifting coefficient (0 = off, 1 = the δ+-SPH shifting of Sun et al. 2017)")
+    delta: float = _key(SPHParams.delta, "density diffusion coefficient δ")
+    settle: bool = _key(False, "start from the fluid settled into the scheme's own hydrostatic equilibrium (still "
+                        "walls, computed once per tank and spacing and cached): still water then stays still")
+    shifting: float = _key(SPHParams.shifting, "particle shifting coefficient (0 = off, 1 = the δ+-SPH shifting of Sun et al. 2017)")
     c0: float = _key(0.0, "numerical sound speed (m/s); 0 = automatic from depth and orbital velocity")
-    cfl: float = _key(0.25, "time step = cfl · h / c0")
+    cfl: float = _key(SPHParams.cfl, "time step = cfl · h / c0")
     threads: int = _key(0, "numba threads; 0 = all available cores")
 
 

@@ -38,6 +38,7 @@ from fsiwave.constants import GRAVITY, TAIT_GAMMA, WATER_DENSITY
 from fsiwave.motions import FlapPaddle, PistonPaddle, Ramp
 from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import BREAKING_STEEPNESS, Config, ConfigError
+from fsiwave.scenes.settling import settled_start
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed
 from fsiwave.sph.damping import DampingZone
 from fsiwave.sph.params import kernel_support, wall_layers
@@ -278,6 +279,9 @@ def build(config: Config) -> Scene:
                            periodic=(False, False), slip="free-slip", threads=sph.threads or None)
     except ValueError as exc:
         raise ConfigError(f"sph: {exc}") from None
+    settle_info = {}
+    if sph.settle:
+        particles, settle_info = settled_start(particles, params, h)
 
     # Gauges need water above them at all times: not within the paddle's excursion, not over the
     # shallow end of a beach.
@@ -307,6 +311,7 @@ def build(config: Config) -> Scene:
         "viscous_decay_rate": float(2 * nu * design.k ** 2 / design.group_speed),
     }
     info.update(info_beach)
+    info.update(settle_info)
     return Scene(config=config, particles=particles, params=params, driven=(motion, *driven_extra), omega=omega,
                  period=period, t_end=config.run.periods * period, probes_x=probes_x,
                  target_amplitude=wave.amplitude if pad.stroke == 0 else amplitude, theory_amplitude=amplitude,

@@ -20,6 +20,7 @@ from fsiwave.constants import GRAVITY, TAIT_GAMMA, WATER_DENSITY
 from fsiwave.motions import PedalBottom, Ramp
 from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import Config, ConfigError
+from fsiwave.scenes.settling import settled_start
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
 from fsiwave.sph.params import kernel_support, wall_layers
 from fsiwave.sph.eos import density_from_pressure
@@ -50,7 +51,8 @@ def steady_wave_particles(particles: Particles, response, k: float, length: floa
     Every fluid particle, at mean position (x, y) with y clipped to [-h, 0], is displaced by the linear
     viscous pedal solution ``response`` (:class:`fsiwave.theory.PedalResponse`, wave number ``k`` in rad/m)
     by Re(ξ e^{ikx}), given the velocity Re((u, v) e^{ikx}) (m/s), and the pressure the linear solution
-    has on the particle, p = −ρ0 g y + Re((p_dyn(y) − ρ0 g ξ_y(y)) e^{ikx}) (Pa; p_dyn = iωρ0φ), with the
+    has on the particle, p = p_rest + Re((p_dyn(y) − ρ0 g ξ_y(y)) e^{ikx}) (Pa; p_dyn = iωρ0φ; p_rest the
+    particle's own pressure at rest: −ρ0 g y on the lattice, the scheme's own on a settled start), with the
     density of the Tait state (γ = 7, sound speed ``c0`` m/s, reference ``rho0`` kg/m³) at that pressure
     and the mass kept. In the deep-water Airy limit the pressure correction vanishes (paths are isobars);
     in finite depth and for forcing off the free-wave frequency it does not. x wraps into [0, ``length``).
@@ -71,7 +73,7 @@ def steady_wave_particles(particles: Particles, response, k: float, length: floa
     pos[fluid, 1] += np.real(xi_y * phase)
     vel[fluid, 0] = np.real(u * phase)
     vel[fluid, 1] = np.real(v * phase)
-    p = np.maximum(-rho0 * g * y0 + np.real((p_dyn - rho0 * g * xi_y) * phase), 0.0)
+    p = np.maximum(particles.pressure[fluid] + np.real((p_dyn - rho0 * g * xi_y) * phase), 0.0)
     pressure[fluid] = p
     rho[fluid] = density_from_pressure(p, "tait", rho0, c0, TAIT_GAMMA)
     return dataclasses.replace(particles, pos=pos, vel=vel, rho=rho, pressure=pressure)
@@ -145,8 +147,6 @@ def build(config: Config) -> Scene:
                          x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
                          ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate,
                          lattice=wave.bed_lattice if plate == 0 else "material")
-    if steady:
-        particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, WATER_DENSITY, GRAVITY)
 
     orbit = max(abs(x_b), abs(y_b))
     y_min = -h - layers * dx - orbit - support
@@ -169,6 +169,11 @@ def build(config: Config) -> Scene:
         key = {"axis 0": "tank.length", "axis 2": "tank.width"}
         name = next((v for k, v in key.items() if k in str(exc)), "sph")
         raise ConfigError(f"{name}: {exc}") from None
+    settle_info = {}
+    if sph.settle:
+        particles, settle_info = settled_start(particles, params, h)
+    if steady:
+        particles = steady_wave_particles(particles, design.response, float(design.k), L, c0, WATER_DENSITY, GRAVITY)
 
     probes_x = np.asarray(config.output.probes_x, dtype=float)
     n_level = max(8, int(round(L / (2 * dx))))
@@ -177,7 +182,7 @@ def build(config: Config) -> Scene:
         "orbit_x_b_abs": abs(x_b), "orbit_y_b_abs": abs(y_b), "orbit_x_b_phase": math.atan2(x_b.imag, x_b.real),
         "orbit_y_b_phase": math.atan2(y_b.imag, y_b.real), "theory_eta_phase": float(np.angle(design.response.eta)),
         "pedal_diameter": 2 * orbit, "wall_layers": layers, "design_mode": wave.mode,
-        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n), "start": wave.start,
+        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n), "start": wave.start, **settle_info,
     }
     return Scene(config=config, particles=particles, params=params, driven=(motion,), omega=omega, period=period,
                  t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=target_amplitude,
