@@ -6,7 +6,7 @@ the solid box about G; all six DOFs free, surge on a spring of natural period 4 
 frequencies); water 0.3 m deep; dx = 25 mm (the box is 12 x 8 spacings in plan, 4 under water), h = 2 dx;
 steepness H/λ = 0.015 (ka = 0.047), as in the 2D sweep.
 
-Each point is :func:`fsiwave.commands.rao.run_rao_point`, the 2D sweep's pedal point extruded across the
+Each point is :func:`fsiwave.rao.run_rao_point`, the 2D sweep's pedal point extruded across the
 tank: three wavelengths along x (periodic), the deep-water pedal design at ω = √(gk), warm start inside
 the pedal wave, relaxation zone half a tank from the body; 0.5 m across (periodic: the box and 0.15 m of
 water on each side, the faces on lattice cell faces), 6 periods, fitted over the last 3. The incident
@@ -45,7 +45,7 @@ import time
 import numpy as np
 
 from fsiwave.bodies.hullforms import box_mesh
-from fsiwave.commands.rao import RELAXED_MIN_WAVELENGTHS, point_config, run_rao_point
+from fsiwave.rao import RELAXED_MIN_WAVELENGTHS, point_config, run_rao_point
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.body import scene_body
 from fsiwave.sweep import SweepPoint
@@ -200,7 +200,8 @@ def run_point(ratio, args, text):
     if path.exists():
         return json.loads(path.read_text())
     start = time.perf_counter()
-    row = run_rao_point(point, text, relaxation=True, records_dir=records_dir(args), free_width=14 * args.dx)
+    row = run_rao_point(point, load_config(text=text, sweep_base=True), relaxation=True, records_dir=records_dir(args),
+                        free_width=14 * args.dx)
     row.update({"wavelength_over_length": ratio, "dx": args.dx, "width": args.width, "alpha": args.alpha,
                 "slip": args.slip,
                 "total_wall_seconds": time.perf_counter() - start, "threads": args.threads})

@@ -192,7 +192,7 @@ def run_sweeps(methods=("pedal", "paddle")):
 def stored_rows(out: Path) -> list:
     """Every point stored in the sweep folder ``out``, re-analysed from its records with the current analysis
     (the JSON rows were computed by the code of the day they ran); a point without records keeps its JSON row."""
-    from fsiwave.commands.rao import analyse_point
+    from fsiwave.rao import analyse_point
 
     rows = []
     for path in sorted((out / "points").glob("*.json")) if (out / "points").exists() else []:
@@ -221,7 +221,7 @@ def compare_with_reference(rows):
     SPH point: errors of |heave|/a and |pitch|/(ka) against the reference at the point's ω (pedal points
     against the deep-water incident wave, paddle points against the Airy wave), phase differences, the
     incident wave, and the cost of both runs of the point (particle-steps, wall seconds)."""
-    from fsiwave.commands.rao import reference_points
+    from fsiwave.rao import reference_points
 
     mass = 1000.0 * 0.3 * 0.08
     inputs = {"polygon": np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]]), "mass": mass,

@@ -40,7 +40,7 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
     """Run the body-free tank of the rounded box's pedal RAO point at ``wavelength`` (m); returns its records:
     time (s), eta (n_t, n_probes) (m), probes (m), omega (rad/s), target amplitude (m), body_x, zone_half_width,
     tank_length, half_body (m), particles, steps."""
-    from fsiwave.commands.rao import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, hull_on_cell_faces, point_config,
+    from fsiwave.rao import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, hull_on_cell_faces, point_config,
                                       relaxation_half_width)
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import add_pedal_relaxation, hull_half_length, scene_body, start_with_pedal_wave

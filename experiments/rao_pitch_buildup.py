@@ -41,7 +41,7 @@ RATIOS = (3.0, 3.25, 3.5, 3.75, 4.0, 4.5)
 
 def body_inputs(mesh: str) -> dict:
     """Mass, G, pitch inertia and outline of the sweep's body built from ``rao_box.toml`` with ``mesh``."""
-    from fsiwave.commands.rao import point_config
+    from fsiwave.rao import point_config
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import body_reference_inputs
     from fsiwave.scenes.config import load_config

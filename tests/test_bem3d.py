@@ -71,7 +71,7 @@ def test_rao_sweep_reference_of_a_3d_scene_body_floats_it_and_follows_a_long_wav
     # The `fsiwave rao` path in 3D: the scene's body, placed as it floats (Archimedes: draft m / (ρ L W)),
     # and the reference rows from it, which in a 12 m wave follow the surface (heave → a, pitch → k a, as
     # the plain hull_rao check above).
-    from fsiwave.commands.rao import reference_points
+    from fsiwave.rao import reference_points
     from fsiwave.scenes import build_scene, load_config
     from fsiwave.scenes.body import body_reference_inputs
 

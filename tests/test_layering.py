@@ -17,6 +17,7 @@ FORBIDDEN = {
     "io": {"fsiwave.scenes", "fsiwave.analysis", "fsiwave.bodies", "matplotlib", "numba", "trimesh"},
     "analysis": {"fsiwave.scenes", "fsiwave.sph", "fsiwave.bodies", "numba", "trimesh"},
     "scenes": {"fsiwave.analysis", "matplotlib"},
+    "rao": {"fsiwave.commands", "fsiwave.cli"},
 }
 
 
@@ -77,6 +78,21 @@ def test_matplotlib_only_in_analysis():
             if name.split(".")[0] == "matplotlib":
                 offending.append(str(path.relative_to(PACKAGE)))
     assert not offending, offending
+
+
+def _sources_outside_commands():
+    for root in (PACKAGE, PACKAGE.parent / "tests"):
+        for path in sorted(root.rglob("*.py")):
+            if "commands" not in path.relative_to(root).parts and path.name != "cli.py":
+                yield path
+
+
+def test_nothing_imports_the_command_layer():
+    """The CLI only parses and prints: no module and no test builds on ``fsiwave.commands``."""
+    offending = [f"{path.relative_to(PACKAGE.parent)} imports {name}"
+                 for path in _sources_outside_commands() for name in _imports(path)
+                 if name == "fsiwave.commands" or name.startswith("fsiwave.commands.")]
+    assert not offending, "\n".join(offending)
 
 
 def test_numba_flags_have_one_home():

@@ -187,11 +187,12 @@ def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
     same length with the deep-water incident wave. Tolerance 20 % on |heave|/a and 20° on its phase:
     at 3 particles over the draft the wetted depth and the hull's effective beam are uncertain by about
     dx/2 (6 % of the draft, 4 % of the beam per side), and the fit window is only 3 periods."""
-    from fsiwave.commands.rao import run_rao_point
+    from fsiwave.rao import run_rao_point
     from fsiwave.sweep import SweepPoint
     from fsiwave.theory.bem2d import section_rao
 
-    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), REDUCED, relaxation=False)
+    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), load_config(text=REDUCED, sweep_base=True),
+                        relaxation=False)
     assert row["method"] == "pedal" and row["tank_length"] == pytest.approx(1.8)
     assert row["omega"] == pytest.approx(math.sqrt(9.81 * 2 * math.pi / 1.8))
     poly = np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]])
@@ -214,11 +215,12 @@ def test_calibrated_pedal_point_meets_its_incident_target():
     the pedal tank is asked for (the residual is the tank's departure from linearity: a beat with the free
     mode in the short fit window), and the RAO, normalised by the measured wave, stays within the reduced
     point's 20 % of the periodic-tank reference (test above; 0.96 against 0.95 uncalibrated)."""
-    from fsiwave.commands.rao import run_rao_point
+    from fsiwave.rao import run_rao_point
     from fsiwave.sweep import SweepPoint
 
     text = REDUCED.replace("steepness = 0.015", "steepness = 0.015\ncalibrate = true")
-    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), text, relaxation=False)
+    row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), load_config(text=text, sweep_base=True),
+                        relaxation=False)
     assert row["calibration_gain"] < 0.9  # the uncalibrated wave was more than 10 % high: there was work to do
     assert abs(row["incident_error"]) < 0.03
     assert row["steps_free"] > 1.8 * row["steps"]  # both body-free runs are counted in the point's cost
@@ -239,7 +241,7 @@ def test_rao_command_bad_input_exits_2_naming_the_key(tmp_path, capsys):
     assert not (tmp_path / "o" / "rao.csv").exists()
 
 
-def _fake_point(point, config_text, overrides=(), relaxation=True, records_dir=None):
+def _fake_point(point, base=None, relaxation=True, records_dir=None):
     """Stand-in for a tank run: a row with every column, from the point's request alone."""
     lam = point.wavelength
     omega = math.sqrt(9.81 * 2 * math.pi / lam)
@@ -252,7 +254,7 @@ def _fake_point(point, config_text, overrides=(), relaxation=True, records_dir=N
 def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monkeypatch):
     import h5py
 
-    import fsiwave.commands.rao as rao_command
+    import fsiwave.rao.study as rao_study
     from fsiwave.analysis.rao import CSV_COLUMNS, read_rao_csv
     from fsiwave.cli import main
 
@@ -262,7 +264,7 @@ def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monke
         calls.append(point.key)
         return _fake_point(point, *args, **kwargs)
 
-    monkeypatch.setattr(rao_command, "run_rao_point", counting)
+    monkeypatch.setattr(rao_study, "run_rao_point", counting)
     scene = tmp_path / "box.toml"
     scene.write_text(REDUCED.replace("wavelengths = [1.8]", "wavelengths = [0.9, 1.8]"))
     out = tmp_path / "out"
@@ -285,13 +287,13 @@ def test_rao_command_writes_csv_h5_and_figure_with_the_reference(tmp_path, monke
 def test_rao_command_flags_points_whose_fit_window_is_not_steady(tmp_path, monkeypatch, capsys):
     """A point whose fit-window halves disagree (``steady`` false) is marked on its summary line, so that a
     user knows to raise run.periods; a steady point is not."""
-    import fsiwave.commands.rao as rao_command
+    import fsiwave.rao.study as rao_study
     from fsiwave.cli import main
 
     def flagged(point, *args, **kwargs):
         return {**_fake_point(point, *args, **kwargs), "steady": point.wavelength > 1.0}
 
-    monkeypatch.setattr(rao_command, "run_rao_point", flagged)
+    monkeypatch.setattr(rao_study, "run_rao_point", flagged)
     scene = tmp_path / "box.toml"
     scene.write_text(REDUCED.replace("wavelengths = [1.8]", "wavelengths = [0.9, 1.8]"))
     assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
@@ -305,7 +307,7 @@ def test_narrow_relaxation_zone_is_warned_about():
     came out 18 % low); the 4.8 m tank leaves 3.3 m (no warning)."""
     import warnings
 
-    from fsiwave.commands.rao import warn_if_narrow_zone
+    from fsiwave.rao import warn_if_narrow_zone
 
     with pytest.warns(UserWarning, match="tank.length: the pedal tank of 2.4 m leaves a relaxation zone 0.9 m"):
         assert warn_if_narrow_zone(2.4, 0.45, 1.2)
@@ -319,7 +321,7 @@ def test_relaxation_zone_leaves_the_asked_gap_of_free_water_beyond_each_end_of_t
     3 x 1.8 m tank round a 0.3 m hull, ±1.65 m at the default half wavelength (its two edges 0.9 m from the
     hull's ends, the zone's centre half a tank from the body's), ±2.1 m at a quarter wavelength; a gap that
     leaves no room gives no positive half-width, and a negative gap is refused naming the key."""
-    from fsiwave.commands.rao import relaxation_half_width
+    from fsiwave.rao import relaxation_half_width
     from fsiwave.scenes.config import ConfigError, load_config
 
     length, half_body, lam = 5.4, 0.15, 1.8
@@ -336,7 +338,7 @@ def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
     """With its relaxation zone a pedal point's tank holds at least RELAXED_MIN_WAVELENGTHS wavelengths, so
     the zone (tank less hull and one wavelength) is at least a wavelength wide; without the zone the tank
     is the fewest whole wavelengths reaching tank.length."""
-    from fsiwave.commands.rao import RELAXED_MIN_WAVELENGTHS, point_config
+    from fsiwave.rao import RELAXED_MIN_WAVELENGTHS, point_config
     from fsiwave.scenes.config import load_config
     from fsiwave.sweep import SweepPoint
 
@@ -356,11 +358,11 @@ def test_sweep_base_needs_no_wave_of_its_own_but_its_other_keys_are_checked(tmp_
     whose wave does not fit its tank (1.7 m in 1.8 m), with a probe and the body beyond the tank's end, runs;
     a bad key no point sets (sph.dx) is still refused before any run, and so is a point whose fit window
     would start inside the ramp, each with exit code 2 and the key named."""
-    import fsiwave.commands.rao as rao_command
+    import fsiwave.rao.study as rao_study
     from fsiwave.cli import main
 
     calls = []
-    monkeypatch.setattr(rao_command, "run_rao_point", lambda point, *a, **k: calls.append(point) or _fake_point(point, ""))
+    monkeypatch.setattr(rao_study, "run_rao_point", lambda point, *a, **k: calls.append(point) or _fake_point(point))
     loose = REDUCED.replace("wavelength = 1.8", "wavelength = 1.7").replace(
         "fit_periods = 3.0", "fit_periods = 3.0\nprobes_x = [2.5]").replace("draft = 0.08", "draft = 0.08\nx = 2.0")
     with pytest.raises(ConfigError, match="tank.length"):
@@ -382,7 +384,7 @@ def test_pedal_probes_beyond_the_tank_end_are_measured_at_their_periodic_image()
     """At λ = 0.9 m in a one-wavelength tank the outer separation probes of a 0.3 m hull lie beyond both
     ends; they are measured at x mod L (inside the tank, where the config accepts them) and analysed at
     their unwrapped positions, λ_r/4 apart on each side."""
-    from fsiwave.commands.rao import point_probes
+    from fsiwave.rao import point_probes
     from fsiwave.theory import dispersion_k
 
     length, x_b = 0.9, 0.45
@@ -403,7 +405,7 @@ def test_pedal_point_reports_the_wave_that_reaches_the_body_in_the_body_run():
     body, a 2.1 mm right-going wave (the forced wave plus one come back round the tank) and a 1.5 mm wave
     reflected by the body. Two-probe separation must give back the 2.1 mm (ratio 1.05) while the RAO stays
     per the body-free 2 mm wave: heave 2.4 mm is 1.2."""
-    from fsiwave.commands.rao import analyse_point, point_probes
+    from fsiwave.rao import analyse_point, point_probes
     from fsiwave.theory import dispersion_k
 
     omega, depth, x_b = 7.0, 0.3, 2.0

@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from fsiwave.cli import main
-from fsiwave.commands.tank import DEFAULT_TANK_TOML
+from fsiwave.scenes.config import DEFAULT_TANK_TOML
 from fsiwave.scenes.config import load_config
 
 

@@ -1,6 +1,6 @@
 """``fsiwave tank``: run an SPH wave tank from a TOML scene and print a short summary.
 
-With no arguments it runs the built-in default 2D pedal tank (:data:`DEFAULT_TANK_TOML`), sized to
+With no arguments it runs the built-in default 2D pedal tank (:data:`fsiwave.scenes.config.DEFAULT_TANK_TOML`), sized to
 finish in about two minutes on two cores. ``--config FILE.toml`` replaces the built-in scene (keys
 it does not set take the documented defaults), ``--set section.key=value`` (repeatable, value parsed
 as TOML) overrides last, ``--out`` names the run file, ``--plot`` writes PNG figures next to it,
@@ -12,32 +12,6 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-
-DEFAULT_TANK_TOML = """\
-# Built-in default: a 2D pedal tank one wavelength long, h/λ = 0.1, deep-water orbit design.
-[tank]
-kind = "pedal"
-dim = 2
-depth = 0.2
-length = 2.0
-
-[wave]
-wavelength = 2.0
-amplitude = 0.02
-mode = "deep-water"
-ramp_periods = 2.0
-
-[sph]
-dx = 0.02
-
-[run]
-periods = 8.0
-
-[output]
-file = "run.h5"
-probes_x = [0.25, 0.75, 1.25, 1.75]
-fit_periods = 3.0
-"""
 
 
 def add_arguments(parser):
@@ -53,7 +27,7 @@ def add_arguments(parser):
 
 def load(args):
     """The validated Config of the command line (built-in default, file, --out, then --set overrides)."""
-    from fsiwave.scenes.config import load_config
+    from fsiwave.scenes.config import DEFAULT_TANK_TOML, load_config
 
     overrides = list(args.overrides)
     if args.out:

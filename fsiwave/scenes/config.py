@@ -27,7 +27,6 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fsiwave.constants import GRAVITY
 from fsiwave.errors import ConfigError
 from fsiwave.sph.params import SPHParams
 
@@ -35,7 +34,7 @@ __all__ = [
     "TankConfig", "WaveConfig", "SPHConfig", "RunConfig", "OutputConfig", "PaddleConfig", "BeachConfig",
     "BodyConfig", "SweepConfig", "Config", "load_config", "parse_toml", "apply_overrides", "parse_set",
     "config_from_dict", "config_to_dict", "dump_toml", "validate", "ConfigError",
-    "BREAKING_STEEPNESS", "KERNELS", "DOF_NAMES",
+    "BREAKING_STEEPNESS", "KERNELS", "DOF_NAMES", "DEFAULT_TANK_TOML",
 ]
 
 BREAKING_STEEPNESS = 0.14
@@ -44,6 +43,33 @@ KERNELS = ("wendland", "cubic")
 """Kernel names accepted in ``sph.kernel``."""
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 """Rigid-body degree-of-freedom names accepted in ``body.dofs`` and ``body.spring``."""
+
+DEFAULT_TANK_TOML = """\
+# Built-in default: a 2D pedal tank one wavelength long, h/λ = 0.1, deep-water orbit design.
+[tank]
+kind = "pedal"
+dim = 2
+depth = 0.2
+length = 2.0
+
+[wave]
+wavelength = 2.0
+amplitude = 0.02
+mode = "deep-water"
+ramp_periods = 2.0
+
+[sph]
+dx = 0.02
+
+[run]
+periods = 8.0
+
+[output]
+file = "run.h5"
+probes_x = [0.25, 0.75, 1.25, 1.75]
+fit_periods = 3.0
+"""
+"""The built-in scene of ``fsiwave tank`` without ``--config`` (about a minute on two cores)."""
 
 
 def _key(default, doc, choices=None, kind=None):

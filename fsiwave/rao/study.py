@@ -1,0 +1,109 @@
+"""An RAO study: one hull swept over wave periods (or wavelengths) in pedal and/or paddle tanks.
+
+:func:`load_study` reads the study's scene (its ``[sweep]`` section lists the waves), :func:`run_study`
+runs one :func:`~fsiwave.rao.point.run_rao_point` per swept value and wavemaker through
+:func:`fsiwave.sweep.run_sweep` (each point stored atomically under ``DIR/points/`` as it finishes, a
+rerun skipping the points already there), solves the linear potential-flow reference at the same
+frequencies (:func:`~fsiwave.rao.reference.reference_points`) and writes the result files
+(:func:`~fsiwave.rao.results.write_outputs`).
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fsiwave.rao.point import RELAXED_MIN_WAVELENGTHS, point_config, run_rao_point
+from fsiwave.rao.reference import reference_points
+from fsiwave.rao.results import write_outputs
+
+__all__ = ["StudyResult", "load_study", "run_study"]
+
+
+@dataclass(frozen=True)
+class StudyResult:
+    """What :func:`run_study` made: the SPH ``rows`` (dicts, in sweep order), the ``reference`` RAOPoints,
+    the result files' ``paths`` and the hull's ``body_length`` (m) the figure scales λ by."""
+
+    rows: list
+    reference: list
+    paths: dict
+    body_length: float
+
+
+def load_study(path, overrides=()):
+    """The study's base :class:`~fsiwave.scenes.config.Config` from the TOML file at ``path`` with
+    ``--set`` ``overrides`` applied (``sweep_base``: the per-point keys are set by each point). Raises
+    ConfigError naming ``--config`` for a missing file and ``body.mesh`` for a study without a body."""
+    from fsiwave.scenes.config import ConfigError, load_config
+
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ConfigError(f"--config: file {str(path)!r} not found") from None
+    base = load_config(text=text, overrides=overrides, sweep_base=True)
+    if not base.body.mesh:
+        raise ConfigError("body.mesh: an RAO sweep needs a body (set [body] mesh and draft)")
+    return base
+
+
+def _reference_inputs(base, first_point, min_wavelengths):
+    """The body's inputs to the linear reference, moved so that G sits at x = 0 (z = 0 in 3D): the
+    reference's phases then refer to the body centre wherever it floats; and the hull's length (m)."""
+    from fsiwave.scenes import build_scene
+    from fsiwave.scenes.body import body_reference_inputs
+
+    inputs = body_reference_inputs(build_scene(point_config(base, first_point, min_wavelengths)[0]))
+    three_d = base.tank.dim == 3
+    shift = np.array([float(inputs["cog"][0]), 0.0] + ([float(inputs["cog"][2])] if three_d else []))
+    inputs["cog"] = inputs["cog"] - shift
+    if three_d:
+        inputs["mesh"] = inputs["mesh"].copy().apply_translation(-shift)
+        return inputs, float(np.ptp(inputs["mesh"].vertices[:, 0]))
+    inputs["polygon"] = inputs["polygon"] - shift
+    return inputs, float(np.ptp(inputs["polygon"][:, 0]))
+
+
+def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, relaxation: bool = True,
+              progress: bool = True) -> StudyResult:
+    """Run the sweep of ``base`` (from :func:`load_study`) into the folder ``out_dir``.
+
+    ``method``: pedal, paddle or both (default ``sweep.method``); ``workers``: local processes;
+    ``scheduler``: address of a running Dask scheduler; ``relaxation``: the pedal tank's relaxation zone.
+    Every point's scene is checked before any run starts. Raises ConfigError naming a key, ValueError for
+    ``workers`` below 1.
+    """
+    from fsiwave.sweep import run_sweep, sweep_points
+
+    points = sweep_points(base, method)
+    if workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {workers}")
+    min_wavelengths = RELAXED_MIN_WAVELENGTHS if relaxation else 1
+    for p in points:
+        point_config(base, p, min_wavelengths)
+    inputs, body_length = _reference_inputs(base, points[0], min_wavelengths)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = run_sweep(points, run_rao_point, out_dir, runner_args=(base, relaxation, out_dir / "records"),
+                        workers=workers, scheduler=scheduler, progress=progress)
+    rows = [results[p.key] for p in points]
+    reference = []
+    three_d = base.tank.dim == 3
+    # 2D: each wavemaker against its own incident wave; 3D: one Airy-wave reference (Capytaine, optional).
+    groups = ((("pedal", "paddle"), "airy", "bem3d"),) if three_d else \
+        ((("pedal",), "deep", "bem2d-pedal"), (("paddle",), "airy", "bem2d"))
+    for methods, incident, name in groups:
+        omegas = sorted(r["omega"] for r in rows if r["method"] in methods)
+        if not omegas:
+            continue
+        dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 8 if three_d else 25)  # a 3D solve costs more
+        try:
+            reference += reference_points(inputs, np.union1d(dense, omegas), base.tank.depth, incident, name)
+        except ImportError as exc:  # Capytaine is an optional extra: the SPH points stand without it
+            print(f"no 3D linear reference: {exc}", file=sys.stderr)
+    paths = write_outputs(out_dir, rows, reference, body_length)
+    return StudyResult(rows=rows, reference=reference, paths=paths, body_length=body_length)
