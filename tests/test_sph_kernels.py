@@ -160,8 +160,9 @@ def test_fast_loops_match_naive_twin(dim, kern, slip, body_slip):
     eq.momentum_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim, g,
                      alpha, nu, c0, slip, body_slip, a, np.zeros((n, 10)))
     force = np.zeros((n, 3))
+    force_visc = np.zeros((n, 3))
     eq.boundary_force_pass(X, v_visc, irho, p, m, kind, nbl.nb_start, nbl.nb_list, grid.period, h, kern, dim,
-                           alpha, nu, c0, slip, body_slip, force, 1.0)
+                           alpha, nu, c0, slip, body_slip, force, force_visc, 1.0)
 
     # naive twin
     xs = X[:, :dim]
@@ -218,6 +219,13 @@ def test_fast_loops_match_naive_twin(dim, kern, slip, body_slip):
     mov = (kind == MOVING) | (kind == BODY)
     fw = -(m[:, None, None] * pair_a * (fl[:, None] & mov[None, :])[:, :, None]).sum(axis=0)
     np.testing.assert_allclose(force[mov, :dim], fw[mov], rtol=1e-7, atol=1e-8 * np.abs(fw).max())
+    # its viscous part alone (artificial and laminar), which acts through the wall velocity of the viscous terms
+    pair_visc = (-m[None, :] * pi_ * Fm)[:, :, None] * d + lam[:, :, None] * uv
+    fv = -(m[:, None, None] * pair_visc * (fl[:, None] & mov[None, :])[:, :, None]).sum(axis=0)
+    if not np.all(free[mov]):  # some moving wall is no-slip: its viscous force is there to be checked
+        assert np.abs(fv[mov]).max() > 1e-6 * np.abs(fw).max()
+    np.testing.assert_allclose(force_visc[mov, :dim], fv[mov], rtol=1e-7, atol=1e-8 * np.abs(fw).max())
+    assert not np.any(force_visc[~mov])
 
 
 def accw_sorted(A, dim):

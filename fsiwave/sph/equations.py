@@ -254,10 +254,12 @@ def momentum_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, ker
 
 @jit(parallel=True)
 def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, h, kern, dim,
-                        alpha, nu, c0, slip, body_slip, force, grad_scale):
+                        alpha, nu, c0, slip, body_slip, force, force_visc, grad_scale):
     """Force (N, per metre in 2D) of the fluid on each MOVING/BODY particle: minus the sum of the pair
-    terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum);
-    ``grad_scale`` must be the one given to the momentum pass."""
+    terms that the momentum pass gives its fluid neighbours (so the exchange conserves momentum), and in
+    ``force_visc`` its viscous part alone (artificial and laminar): the pressure part acts through the
+    particle's own motion, the viscous part through the wall velocity ``v_visc`` of the viscous terms, so
+    the power a wall delivers needs the two apart. ``grad_scale`` must be the one given to the momentum pass."""
     n = x.shape[0]
     sig = grad_scale * kernel_sigma(kern, dim, h) / (h * h)
     inv_h = 1.0 / h
@@ -266,9 +268,9 @@ def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, 
     for w in numba.prange(n):
         kw = kind[w]
         if kw != MOVING and kw != BODY:
-            force[w, 0] = 0.0
-            force[w, 1] = 0.0
-            force[w, 2] = 0.0
+            for d in range(3):
+                force[w, d] = 0.0
+                force_visc[w, d] = 0.0
             continue
         xw0, xw1, xw2 = x[w, 0], x[w, 1], x[w, 2]
         vw0, vw1, vw2 = v_visc[w, 0], v_visc[w, 1], v_visc[w, 2]
@@ -279,6 +281,9 @@ def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, 
         f0 = 0.0
         f1 = 0.0
         f2 = 0.0
+        g0 = 0.0
+        g1 = 0.0
+        g2 = 0.0
         for k in range(nb_start[w], nb_start[w + 1]):
             i = nb_list[k]
             # separation and relative velocity from the fluid particle's side (r_iw = r_i - r_w)
@@ -288,23 +293,28 @@ def boundary_force_pass(x, v_visc, irho, p, m, kind, nb_start, nb_list, period, 
             rr = r0 * r0 + r1 * r1 + r2 * r2
             f = sig * kernel_f(math.sqrt(rr) * inv_h, kern)
             iri = irho[i]
-            coef = -mw * (p[i] + pw) * (iri * irw)
+            c = -m[i] * mw * (p[i] + pw) * (iri * irw) * f
+            f0 -= c * r0
+            f1 -= c * r1
+            f2 -= c * r2
             if wall_visc:
                 u0 = v_visc[i, 0] - vw0
                 u1 = v_visc[i, 1] - vw1
                 u2 = v_visc[i, 2] - vw2
                 ur = u0 * r0 + u1 * r1 + u2 * r2
                 inv_d = 1.0 / (rr + eta2)
-                coef += mw * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irw)
+                cv = m[i] * mw * ahc * min(ur, 0.0) * inv_d * 0.5 * (iri + irw) * f
+                g0 -= cv * r0
+                g1 -= cv * r1
+                g2 -= cv * r2
                 if nu > 0.0:
                     lam = mw * nu * (iri + irw) * f * rr * inv_d
-                    f0 -= m[i] * lam * u0
-                    f1 -= m[i] * lam * u1
-                    f2 -= m[i] * lam * u2
-            c = m[i] * coef * f
-            f0 -= c * r0
-            f1 -= c * r1
-            f2 -= c * r2
-        force[w, 0] = f0
-        force[w, 1] = f1
-        force[w, 2] = f2
+                    g0 -= m[i] * lam * u0
+                    g1 -= m[i] * lam * u1
+                    g2 -= m[i] * lam * u2
+        force[w, 0] = f0 + g0
+        force[w, 1] = f1 + g1
+        force[w, 2] = f2 + g2
+        force_visc[w, 0] = g0
+        force_visc[w, 1] = g1
+        force_visc[w, 2] = g2

@@ -116,7 +116,7 @@ class Solver:
 
     def _alloc(self):
         n = self.n
-        for name in ("x", "v", "v_wall", "a", "acc_w", "v_visc", "force", "x_build"):
+        for name in ("x", "v", "v_wall", "a", "acc_w", "v_visc", "force", "force_visc", "x_build"):
             setattr(self, name, np.zeros((n, 3)))
         self.work = np.zeros((n, 10))
         # scratch of the particle shifting (recomputed every step, so never reordered)
@@ -255,7 +255,7 @@ class Solver:
         if self._group_pub or np.any(self.kind >= MOVING):
             eq.boundary_force_pass(self.x, self.v_visc, self.irho, self.p, self.m, self.kind, nb.nb_start,
                                    nb.nb_list, per, h, kern, self.dim, prm.alpha, prm.nu, prm.c0, slip, body_slip,
-                                   self.force, self._gscale)
+                                   self.force, self.force_visc, self._gscale)
 
     def _shift(self, dt):
         """Particle shifting after the drift (fsiwave.sph.shifting) on the current Verlet lists, with
@@ -272,13 +272,17 @@ class Solver:
         apply_shift(self.x, self._shift_vec, self.kind)
 
     def _wall_power(self):
-        """Power (W, per metre in 2D) the MOVING/BODY particles deliver to the fluid."""
+        """Power (W, per metre in 2D) the MOVING/BODY particles deliver to the fluid: the pressure part of
+        their force through their own velocity (the one the continuity equation sees), the viscous part
+        through the wall velocity of the viscous terms. A fixed bed lattice moves its particles vertically
+        only: its horizontal surface velocity acts on the fluid through the viscous terms alone."""
         if not self._group_pub:
             return 0.0
         total = 0.0
         for idx in self._group_pub:
             ii = self.inv[idx]
-            total -= float(np.sum(self.force[ii] * self.v_wall[ii]))
+            viscous = self.force_visc[ii]
+            total -= float(np.sum((self.force[ii] - viscous) * self.v[ii]) + np.sum(viscous * self.v_visc[ii]))
         return total
 
     def _deliver_forces(self, t):
