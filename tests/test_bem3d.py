@@ -81,7 +81,7 @@ def test_rao_sweep_reference_of_a_3d_scene_body_floats_it_and_follows_a_long_wav
         "tank.kind=pedal", "tank.dim=3", "tank.length=1.0", "tank.width=0.52", "tank.depth=0.3",
         "wave.wavelength=1.0", "sph.dx=0.02", f"body.mesh='{mesh_path.as_posix()}'", "body.draft=0.15",
         "body.cog=[0.0, 0.05, 0.0]", "body.x=0.5", "body.dofs=['surge', 'heave', 'pitch']",
-        "body.spring={surge = 15.0}", "output.probes_x=[0.25]"])
+        "body.spring={surge = 15.0}", "output.probes_x=[0.25]", "sph.settle=false"])
     inputs = body_reference_inputs(build_scene(config))
     # level box of mass ρ L W T: keel at y = -T, centred on (x, W_tank / 2)
     assert inputs["mass"] == pytest.approx(RHO * 0.24 * 0.24 * 0.15, rel=1e-6)

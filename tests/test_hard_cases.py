@@ -113,3 +113,22 @@ def test_body_in_steep_waves_pitches_and_stays_sound():
     _check_sound(r)
     assert 0.0 < r["body_pitch_max_deg"] < 45.0  # it moves, and does not capsize
     assert 0.0 < r["body_heave_range"] < 0.3  # it neither sticks nor leaves the 0.3 m deep tank
+
+
+TWO_DX = ["sph.h_factor=2.0", "sph.settle=true"]
+
+
+@pytest.mark.parametrize("name, overrides", [
+    ("steep", pedal_overrides(**STEEP)),
+    ("resonance", pedal_overrides(0.1, 1.0, 0.02, 0.025, 2.5, ramp=1.0, fit=1.0, **{
+        "wave.omega_bar": round(math.sqrt(math.tanh(2 * math.pi * 0.1)), 9), "wave.mode": '"free-wave"'})),
+    ("shallow", pedal_overrides(0.05, 2.0, 0.005, 0.0125, 1.5, ramp=0.5, fit=1.0)),
+])
+def test_pedal_hard_cases_at_two_dx_on_a_settled_start_only_dissipate(name, overrides, tmp_path, monkeypatch):
+    """h = 2 dx with the settled start (docs/sph.md, "Known limitations"): the same checks as above, and the
+    fluid gains less than the bed's work (measured gained / work 0.15, 0.68, 0.89). On the lattice start the
+    resonance and shallow tanks gained 1.00 and 0.50 J/m against 0.12 and 0.08 J/m of wall work."""
+    monkeypatch.setenv("FSIWAVE_CACHE_DIR", str(tmp_path / "cache"))
+    r = run_tank(name, overrides + TWO_DX)
+    _check_sound(r)
+    assert 0.0 < r["energy_gained"] < 0.95 * r["wall_work"], r

@@ -67,7 +67,7 @@ def test_given_stroke_sets_the_wave():
 
 
 def test_particle_blocks_fill_the_tank():
-    scene = _scene()
+    scene = _scene("sph.settle=false")  # the lattice as built
     p = scene.particles
     dx, h = 0.025, 0.25
     fluid = p.pos[p.kind == FLUID]
@@ -75,13 +75,14 @@ def test_particle_blocks_fill_the_tank():
     assert fluid[:, 0].min() == pytest.approx(dx / 2) and fluid[:, 0].max() == pytest.approx(2.5 - dx / 2)
     paddle = p.pos[p.kind == MOVING]
     assert paddle[:, 0].max() == pytest.approx(-dx / 2)  # the paddle face is at x = 0
-    layers = math.ceil(2 * 1.3 * dx / dx)
+    hf = scene.config.sph.h_factor
+    layers = math.ceil(2 * hf * dx / dx)
     assert np.unique(np.round(paddle[:, 0], 9)).size == max(3, layers)
     assert paddle[:, 1].max() > 3 * 0.025  # above the crest
     walls = p.pos[p.kind == WALL]
     bottom = walls[walls[:, 1] < -h]
     # the bottom reaches behind the paddle's rearmost face position by a kernel support
-    assert bottom[:, 0].min() <= -scene.info["stroke"] / 2 - 2 * 1.3 * dx
+    assert bottom[:, 0].min() <= -scene.info["stroke"] / 2 - 2 * hf * dx
     lo, hi = np.array(scene.params.domain_min), np.array(scene.params.domain_max)
     assert np.all(p.pos >= lo) and np.all(p.pos <= hi)
     assert scene.params.periodic == (False, False)
@@ -125,7 +126,7 @@ def test_raised_hinge_leaves_a_fixed_wall_below_it():
 
 
 def test_slope_beach_has_fluid_only_above_it():
-    scene = _scene("beach.type=slope", "beach.slope=0.25", "beach.length=1.0")
+    scene = _scene("beach.type=slope", "beach.slope=0.25", "beach.length=1.0", "output.probes_x=[0.5, 1.0]")
     p = scene.particles
     toe, s = 1.5, 0.25
     fluid = p.pos[p.kind == FLUID]

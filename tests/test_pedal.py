@@ -16,17 +16,18 @@ def _scene(*overrides):
 
 
 def test_particle_blocks_fill_the_tank():
-    scene = _scene("sph.dx=0.02")
+    scene = _scene("sph.dx=0.02", "sph.settle=false")  # the lattice as built
     p = scene.particles
     nx, ny = 100, 10  # L/dx, h/dx
-    layers = math.ceil(2 * 1.3 * 0.02 / 0.02)  # rows of bottom particles covering the kernel support 2h
+    hf = scene.config.sph.h_factor
+    layers = math.ceil(2 * hf * 0.02 / 0.02)  # rows of bottom particles covering the kernel support 2h
     assert np.count_nonzero(p.kind == FLUID) == nx * ny
     assert np.count_nonzero(p.kind == MOVING) == nx * layers
     fluid = p.pos[p.kind == FLUID]
     assert fluid[:, 1].min() == pytest.approx(-0.2 + 0.01) and fluid[:, 1].max() == pytest.approx(-0.01)
     bottom = p.pos[p.kind == MOVING]
     assert bottom[:, 1].max() == pytest.approx(-0.2 - 0.01)
-    assert -0.2 - bottom[:, 1].min() + 0.01 >= 2 * 1.3 * 0.02  # support covered below the bed
+    assert -0.2 - bottom[:, 1].min() + 0.01 >= 2 * hf * 0.02  # support covered below the bed
     # Hydrostatic start: mass ρ(p) dx² with p = ρ0 g |y| and ρ ≈ ρ0 (1 + p/(ρ0 c0²)) (Tait, to first order),
     # so the column weighs ρ0 L h (1 + g h / (2 c0²)).
     c0 = scene.params.c0
@@ -55,11 +56,12 @@ def test_theory_gets_the_viscosity_the_sph_scheme_has():
     scene = _scene("sph.alpha=0.02", "sph.nu=1e-6", "sph.dx=0.02")
     c0 = 10 * math.sqrt(G * 0.2)  # sound_speed(h): the long-wave speed dominates 2aω here
     assert scene.params.c0 == pytest.approx(c0)
-    nu = 0.02 * 1.3 * 0.02 * c0 / 8 + 1e-6  # α h c0 / 8 (2D) + laminar
+    hf = scene.config.sph.h_factor
+    nu = 0.02 * hf * 0.02 * c0 / 8 + 1e-6  # α h c0 / 8 (2D) + laminar
     assert scene.theory.nu == pytest.approx(nu)
     assert scene.info["nu_effective"] == pytest.approx(nu)
     explicit = _scene("sph.c0=30", "sph.dx=0.02")
-    assert explicit.params.c0 == 30 and explicit.theory.nu == pytest.approx(0.01 * 1.3 * 0.02 * 30 / 8)
+    assert explicit.params.c0 == 30 and explicit.theory.nu == pytest.approx(explicit.config.sph.alpha * hf * 0.02 * 30 / 8)
 
 
 def test_orbit_phase_is_continuous_across_the_periodic_boundary():
@@ -107,15 +109,16 @@ def test_free_wave_mode_forces_at_the_dispersion_frequency():
 
 @pytest.mark.parametrize("sides", ["periodic", "walls"])
 def test_3d_extrusion(sides):
-    scene = _scene("tank.dim=3", "tank.width=0.25", f"tank.sides={sides}", "sph.dx=0.025")
+    # 0.35 m across: a periodic axis must hold three neighbour cells (3 x 1.15 x 2h = 0.345 m at h = 2 dx)
+    scene = _scene("tank.dim=3", "tank.width=0.35", f"tank.sides={sides}", "sph.dx=0.025", "sph.settle=false")
     p = scene.particles
     assert p.dim == 3
-    assert np.count_nonzero(p.kind == FLUID) == 80 * 8 * 10
+    assert np.count_nonzero(p.kind == FLUID) == 80 * 8 * 14
     assert scene.params.periodic == (True, False, sides == "periodic")
-    assert scene.probe_z == pytest.approx(0.125)
+    assert scene.probe_z == pytest.approx(0.175)
     walls = p.pos[p.kind == WALL]
     if sides == "walls":
-        assert walls.shape[0] > 0 and np.all((walls[:, 2] < 0) | (walls[:, 2] > 0.25))
+        assert walls.shape[0] > 0 and np.all((walls[:, 2] < 0) | (walls[:, 2] > 0.35))
         assert walls[:, 1].max() > 0.0  # side walls reach above the still surface
     else:
         assert walls.shape[0] == 0

@@ -57,7 +57,8 @@ def _reference_inputs(base, first_point, min_wavelengths):
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import body_reference_inputs
 
-    inputs = body_reference_inputs(build_scene(point_config(base, first_point, min_wavelengths)[0]))
+    config = point_config(base, first_point, min_wavelengths)[0].with_values({"sph.settle": False})  # geometry only
+    inputs = body_reference_inputs(build_scene(config))
     three_d = base.tank.dim == 3
     shift = np.array([float(inputs["cog"][0]), 0.0] + ([float(inputs["cog"][2])] if three_d else []))
     inputs["cog"] = inputs["cog"] - shift
