@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fsiwave.scenes import build_scene, load_config
-from fsiwave.scenes.settling import cache_dir
+from fsiwave.scenes.settling import cache_dir, settled_whole
 from fsiwave.sph import Solver
 from fsiwave.sph.settle import settle_fluid
 from fsiwave.sph.state import FLUID
@@ -39,6 +39,7 @@ def test_settled_still_water_stays_still_where_the_lattice_start_creeps():
     settled = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
     assert "settle_time" not in lattice.info
     assert settled.info["settle_converged"] and not settled.info["settle_cached"]
+    assert settled.info["settle_strip_particles"] == lattice.particles.n // 2  # 20 of the 40 cells along x
     rise_lattice, gain_lattice = _creep(lattice)
     rise_settled, gain_settled = _creep(settled)
     print(f"2 s of still water: centre of mass {rise_lattice / dx:+.4f} dx, energy {gain_lattice:+.4f} J/m from "
@@ -53,6 +54,37 @@ def test_settled_still_water_stays_still_where_the_lattice_start_creeps():
     np.testing.assert_array_equal(settled.particles.pos[walls], lattice.particles.pos[walls])
     assert not np.any(settled.particles.vel)
     assert np.all(settled.particles.pos[~walls, 1] > -0.1) and np.all(settled.particles.pos[~walls, 1] < 0.02)
+
+
+def test_a_periodic_tank_settled_as_a_strip_matches_the_whole_tank_settled():
+    """The tank repeats every 20 cells along x, and so does its equilibrium: the strip's settled state,
+    tiled, is the whole tank's (settled directly, at twice the cost) to a small fraction of a spacing."""
+    dx = 0.025
+    lattice = build_scene(load_config(overrides=STILL))
+    tiled = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    whole, _ = settled_whole(lattice.particles, lattice.params, 0.1)
+    fluid = lattice.particles.kind == FLUID
+    gap = np.abs(tiled.particles.pos[fluid] - whole.pos[fluid])
+    gap[:, 0] = np.minimum(gap[:, 0], 1.0 - gap[:, 0])  # the tank is periodic over 1 m
+    moved = np.abs(whole.pos[fluid] - lattice.particles.pos[fluid]).max()
+    print(f"strip against whole tank: {gap.max() / dx:.2e} dx apart; the settling moved particles {moved / dx:.3f} dx")
+    assert moved > 0.05 * dx  # the settling did something to compare
+    assert gap.max() < 0.01 * moved
+    np.testing.assert_allclose(tiled.particles.rho[fluid], whole.rho[fluid], rtol=1e-6)
+
+
+def test_a_settled_paddle_tank_moves_only_its_fluid():
+    """A paddle tank (walls at both ends, not periodic) is settled whole."""
+    paddle = ['tank.kind="paddle"', "tank.depth=0.1", "tank.length=1.5", "wave.wavelength=0.75", "sph.dx=0.025",
+              "sph.h_factor=2.0", "sph.threads=1", "wave.amplitude=0", "output.probes_x=[0.5]",
+              "run.periods=3", "wave.ramp_periods=1", "output.fit_periods=1"]
+    lattice = build_scene(load_config(overrides=paddle))
+    settled = build_scene(load_config(overrides=paddle + ["sph.settle=true"]))
+    assert settled.info["settle_converged"] and "settle_strip_particles" not in settled.info
+    walls = lattice.particles.kind != FLUID
+    np.testing.assert_array_equal(settled.particles.pos[walls], lattice.particles.pos[walls])
+    rise, gain = _creep(settled, 1.0)
+    assert abs(rise) < 0.005 * 0.025 and abs(gain) < 0.05
 
 
 def test_a_settled_start_is_cached_by_tank_and_spacing_and_reloaded_bit_for_bit():

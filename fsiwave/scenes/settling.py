@@ -6,6 +6,12 @@ the solver parameters, so its result is stored under a hash of both (and of the 
 ``$FSIWAVE_CACHE_DIR`` (default ``~/.cache/fsiwave``), ``settled/<hash>.npz``, written atomically; a later
 scene with the same tank loads it instead of settling again. A cache that cannot be read or written is
 skipped (the state is then computed), never trusted half-written.
+
+A tank that is periodic along x (and z) over a flat bed at rest is the same in every column, and so is
+its equilibrium: such a tank is settled as a strip of the fewest whole cells that divide its length and
+hold three neighbour cells (the solver's least periodic extent), and the strip's settled state is tiled
+along the tank. The cost then no longer grows with the tank's length (or width), and every tank of the
+same depth and spacing shares the strip's cache entry.
 """
 
 from __future__ import annotations
@@ -22,8 +28,9 @@ import numpy as np
 from fsiwave import __version__
 from fsiwave.constants import GRAVITY
 from fsiwave.sph.settle import SETTLE_DELTA, SETTLE_RATE, SETTLE_TOLERANCE, settle_fluid
+from fsiwave.sph.state import FLUID
 
-__all__ = ["settled_start", "cache_dir", "SETTLE_CHECKS", "SETTLE_MAX_CHECKS"]
+__all__ = ["settled_start", "settled_whole", "cache_dir", "SETTLE_CHECKS", "SETTLE_MAX_CHECKS"]
 
 SETTLE_CHECKS = 2.0
 """Check interval of the settling, in units of √(depth/g) (the time a disturbance needs to cross the depth)."""
@@ -70,11 +77,89 @@ def _store(path, particles, report):
         pass  # a read-only or full disk costs the next scene a settling, nothing else
 
 
+def _strip_cells(n_cells: int, least: int) -> int:
+    """The fewest cells m >= ``least`` that divide ``n_cells`` (``n_cells`` itself when none is smaller)."""
+    return next((m for m in range(max(1, least), n_cells) if n_cells % m == 0), n_cells)
+
+
+def _strip(particles, params):
+    """(strip particles, strip params, tiling) of a tank periodic along x (and z) whose particles repeat
+    with the strip's period, or None. ``tiling``: for every particle, the index of its twin in the strip
+    and its shift (m) from that twin's place."""
+    dx, dim = params.dx, params.dim
+    axes = [a for a in (0, 2)[:dim - 1] if params.periodic[a]]
+    if 0 not in axes:
+        return None
+    lo, hi = np.asarray(params.domain_min, float), np.asarray(params.domain_max, float)
+    period = np.zeros(dim)
+    for a in axes:
+        n = int(round((hi[a] - lo[a]) / dx))
+        if abs(n * dx - (hi[a] - lo[a])) > 1e-9 * dx:
+            return None
+        period[a] = _strip_cells(n, int(np.ceil(3.0 * params.cutoff / dx - 1e-9))) * dx
+    if all(period[a] >= hi[a] - lo[a] - 1e-12 for a in axes):
+        return None
+    cell = np.floor((particles.pos - lo) / np.where(period > 0, period, 1.0) + 1e-9).astype(np.int64)
+    cell[:, [a for a in range(dim) if period[a] == 0]] = 0
+    shift = cell * period
+    local = particles.pos - shift
+    # every particle's twin: the strip particle at the same local place and of the same kind
+    key = np.round(local / (0.5 * dx)).astype(np.int64)
+    in_strip = np.all(cell == 0, axis=1)
+    lookup = {(*k, int(kind)): i for i, (k, kind) in enumerate(zip(map(tuple, key[in_strip]),
+                                                                   particles.kind[in_strip]))}
+    strip_index = np.flatnonzero(in_strip)
+    try:
+        twin = np.array([lookup[(*k, int(kind))] for k, kind in zip(map(tuple, key), particles.kind)])
+    except KeyError:
+        return None  # some column differs from the strip (a body, a zone of other particles): no tiling
+    if np.any(np.bincount(twin, minlength=strip_index.size) * strip_index.size != particles.n):
+        return None
+    arrays = {f.name: getattr(particles, f.name) for f in dataclasses.fields(particles)}
+    strip = dataclasses.replace(particles, **{name: a[strip_index] for name, a in arrays.items()
+                                              if isinstance(a, np.ndarray) and a.shape[:1] == (particles.n,)})
+    strip_hi = hi.copy()
+    for a in axes:
+        strip_hi[a] = lo[a] + period[a]
+    strip_params = dataclasses.replace(params, domain_max=tuple(strip_hi))
+    return strip, strip_params, (twin, shift, period)
+
+
+def _tile(particles, strip, tiling, params):
+    """The full tank from its settled ``strip``: each fluid particle takes its twin's displacement from the
+    lattice (the periodic image nearest its place), density and pressure."""
+    twin, shift, period = tiling
+    fluid = particles.kind == FLUID
+    lattice = particles.pos - shift
+    moved = strip.pos[twin] - lattice
+    for a in np.flatnonzero(period > 0):
+        moved[:, a] -= period[a] * np.round(moved[:, a] / period[a])
+    pos = particles.pos.copy()
+    pos[fluid] = particles.pos[fluid] + moved[fluid]
+    lo, hi = np.asarray(params.domain_min, float), np.asarray(params.domain_max, float)
+    for a in np.flatnonzero(period > 0):
+        pos[:, a] = lo[a] + np.mod(pos[:, a] - lo[a], hi[a] - lo[a])
+    rho, pressure = particles.rho.copy(), particles.pressure.copy()
+    rho[fluid], pressure[fluid] = strip.rho[twin[fluid]], strip.pressure[twin[fluid]]
+    return dataclasses.replace(particles, pos=pos, rho=rho, pressure=pressure, vel=np.zeros_like(particles.vel))
+
+
 def settled_start(particles, params, depth: float) -> tuple:
     """The tank's ``particles`` with their fluid settled under ``params`` (a still tank of ``depth`` m), and
     a dict of what was done for the scene's info: ``settle_time`` (s), ``settle_steps``,
     ``settle_level_change`` (m, the mean fluid height's change), ``settle_converged`` and
     ``settle_cached`` (loaded from the cache)."""
+    strip = _strip(particles, params)
+    if strip is not None:
+        strip_particles, strip_params, tiling = strip
+        settled, info = settled_whole(strip_particles, strip_params, depth)
+        return _tile(particles, settled, tiling, params), {**info, "settle_strip_particles": int(settled.n)}
+    return settled_whole(particles, params, depth)
+
+
+def settled_whole(particles, params, depth: float) -> tuple:
+    """The ``particles`` settled as given, without a strip (what :func:`settled_start` does where none applies),
+    through the cache; returns the same pair as :func:`settled_start`."""
     interval = SETTLE_CHECKS * math.sqrt(depth / GRAVITY)
     max_time = SETTLE_MAX_CHECKS * interval
     path = cache_dir() / f"{_key(particles, params, interval, max_time)}.npz"
