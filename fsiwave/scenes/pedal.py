@@ -22,11 +22,10 @@ from fsiwave.scenes.base import Scene
 from fsiwave.scenes.config import Config, ConfigError
 from fsiwave.scenes.settling import settled_start
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, SPHParams, fluid_block, sound_speed, wall_block
-from fsiwave.sph.params import kernel_support, wall_layers
 from fsiwave.sph.eos import density_from_pressure
+from fsiwave.sph.params import kernel_support, wall_layers
 
 __all__ = ["build", "drive_frequency", "steady_wave_particles"]
-
 
 
 def drive_frequency(config: Config) -> float | None:
