@@ -45,7 +45,7 @@ def run_case(paddle, h_over_lambda, n_per_wavelength):
     a0, delta = decay_fit(x, amp, 0.5 * WAVELENGTH, 1.5 * WAVELENGTH)
     half_stroke = 0.5 * scene.info["stroke"]
     raw = float(np.mean(amp[(x >= WAVELENGTH) & (x <= 1.5 * WAVELENGTH)]))
-    row = dict(paddle=paddle, h_over_lambda=depth / WAVELENGTH, kh=kh, dx=dx, depth_factor=depth / dx,
+    row = dict(paddle=paddle, h_over_lambda=depth / WAVELENGTH, kh=kh, dx=dx, depth_over_dx=depth / dx,
                wave_height_over_dx=2 * amplitude / dx,
                stroke=2 * half_stroke, efficiency_biesel=scene.info["height_to_stroke"],
                efficiency_sph_x0=a0 / half_stroke, efficiency_sph_1_1p5=raw / half_stroke,

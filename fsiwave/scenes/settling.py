@@ -48,7 +48,9 @@ def _key(particles, params, interval, max_time) -> str:
     digest = hashlib.sha256()
     for array in (particles.pos, particles.kind, particles.mass, particles.rho, particles.pressure):
         digest.update(np.ascontiguousarray(array).tobytes())
-    settings = {"params": params.to_dict(), "interval": interval, "max_time": max_time, "version": __version__,
+    # the thread count changes no bit of the result (tests/test_determinism.py): tanks share it across counts
+    solver = {k: v for k, v in params.to_dict().items() if k != "threads"}
+    settings = {"params": solver, "interval": interval, "max_time": max_time, "version": __version__,
                 "delta": SETTLE_DELTA, "rate": SETTLE_RATE, "tolerance": SETTLE_TOLERANCE}
     digest.update(json.dumps(settings, sort_keys=True, default=str).encode())
     return digest.hexdigest()[:32]

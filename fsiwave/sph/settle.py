@@ -37,13 +37,11 @@ in a row."""
 @dataclass(frozen=True)
 class SettleReport:
     """What settling did: simulated ``time`` (s), ``steps``, the change of the mean fluid height
-    ``level_change`` (m) and its change over the last check interval ``last_change`` (m), and whether
-    it ``converged`` within the allowed time."""
+    ``level_change`` (m), and whether it ``converged`` within the allowed time."""
 
     time: float
     steps: int
     level_change: float
-    last_change: float
     converged: bool
 
 
@@ -75,6 +73,5 @@ def settle_fluid(particles: Particles, params: SPHParams, interval: float, max_t
     settled = solver.particles
     out = dataclasses.replace(particles, pos=settled.pos, rho=settled.rho, pressure=settled.pressure,
                               vel=np.zeros_like(particles.vel))
-    report = SettleReport(time=t, steps=int(steps), level_change=previous - start, last_change=float(change),
-                          converged=quiet >= 2)
+    report = SettleReport(time=t, steps=int(steps), level_change=previous - start, converged=quiet >= 2)
     return out, report
