@@ -71,10 +71,10 @@ def main():
     if option("--steepness"):
         settings.append(f"sweep.steepness={option('--steepness')}")
         tag += f"_s{option('--steepness')}"
-    periods_run = 8.0  # rao_box.toml's run.periods
+    periods_run = 24.0  # sweep.run_periods, its default
     if option("--periods"):
         periods = periods_run = float(option("--periods"))
-        settings += [f"run.periods={periods:g}", f"output.fit_periods={periods / 2:g}"]
+        settings += [f"sweep.run_periods={periods:g}", f"sweep.fit_periods={periods / 2:g}"]
         tag += f"_T{periods:g}"
     out = RESULTS / f"rao_box_excitation{tag}"
     args = ["rao", "--config", "rao_box.toml", "--out", str(out), "--method", "pedal", "--workers", "2", "--quiet"]

@@ -75,7 +75,7 @@ VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"] = ["wave.bed_lattice=fixed"] 
 # The pitch resonance at a quarter of the first steepness (ka = 0.012) and, to separate the window's
 # effect, ka = 0.024 at its peak; both over 12 periods, fitted over the last 6 (a lightly damped
 # resonance needs longer to settle).
-LONG_WINDOW = ["run.periods=12", "output.fit_periods=6"]
+LONG_WINDOW = ["sweep.run_periods=12", "sweep.fit_periods=6"]
 VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_long"] = VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][:-2] + [
     "sweep.steepness=0.00375"] + LONG_WINDOW + ["sweep.wavelengths=[1.05, 1.2, 1.35]"]
 VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_long"] = VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][:-1] + \
@@ -104,7 +104,7 @@ VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated"] = \
 # resonance the response is still changing in a 12-period run's last 6 periods (docs/rao.md).
 VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24"] = [
     o for o in VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][:-1] if o not in LONG_WINDOW] + [
-    "run.periods=24", "output.fit_periods=12", "sweep.wavelengths=[1.05, 1.2, 1.35, 0.75, 0.9, 1.5, 1.65, 1.8]"]
+    "sweep.run_periods=24", "sweep.fit_periods=12", "sweep.wavelengths=[1.05, 1.2, 1.35, 0.75, 0.9, 1.5, 1.65, 1.8]"]
 # Speed against error at the best setting: the 12-period sweep at λ/L = 3 and 4 at coarser and finer particles,
 # pedal and paddle (at dx = 0.02 m the 12-period sweep itself; a paddle point's run length and tank are set by
 # the re-reflection, not by run.periods or the bed lattice).

@@ -34,7 +34,7 @@ BEST = ["--set", "sph.alpha=0.002", "--set", "tank.length=4.0", "--set", "sweep.
 """``--best``: the sharp box's best setting (docs/rao.md: α 0.002, pedal tank of at least 4 m, ka 0.024, fixed
 bed lattice) at λ/L = 3, 3.5, 4 (names end ``_best``)."""
 LONG = ["--set", "sph.alpha=0.002", "--set", "tank.length=4.0", "--set", "sweep.steepness=0.00375",
-        "--set", "run.periods=12", "--set", "output.fit_periods=6",
+        "--set", "sweep.run_periods=12", "--set", "sweep.fit_periods=6",
         "--set", "sweep.wavelengths=[0.9, 1.2, 1.5, 0.75, 1.05, 1.35, 1.65, 1.8, 0.975, 1.125]"]
 """``--long``: the sharp box's 12-period sweep at ka = 0.012 (fitted over the last 6 periods) at its eight
 wavelengths, λ/L = 2.5 ... 6, and at λ/L = 3.25 and 3.75 either side of the rounded section's pitch
@@ -46,7 +46,7 @@ def resonance(periods: int, wavelengths=(0.975, 1.05, 1.125, 1.2)) -> list:
     24) fitted over the last N/2 at λ/L = 3.25 ... 4 (or the given wavelengths, m), round the pitch resonance
     (names end ``_resonance``, ``_resonance<N>`` for N ≠ 24): the pitch response there is still changing in a
     12-period run's last 6 periods."""
-    return LONG[:6] + ["--set", f"run.periods={periods}", "--set", f"output.fit_periods={periods / 2:g}",
+    return LONG[:6] + ["--set", f"sweep.run_periods={periods}", "--set", f"sweep.fit_periods={periods / 2:g}",
                        "--set", f"sweep.wavelengths=[{', '.join(f'{w:g}' for w in wavelengths)}]"]
 
 

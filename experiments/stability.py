@@ -91,7 +91,7 @@ def run_tank(name, overrides, note=""):
     out = {"case": name, "note": note, "status": status, "particles": int(scene.particles.n),
            "steps": int(sim.solver.n_steps) if sim.solver is not None else 0, "wall_s": round(wall, 1),
            "t_end": float(times[-1]) if times.size else 0.0, "t_target": float(scene.t_end),
-           "period": float(scene.period), "target_amplitude": float(scene.target_amplitude),
+           "period": float(scene.period), "c0": float(scene.params.c0), "target_amplitude": float(scene.target_amplitude),
            "theory_amplitude": float(scene.theory_amplitude),
            "steepness_target": 2 * float(scene.target_amplitude) / config.wave.wavelength,
            "miche_limit": miche_limit(config.tank.depth, config.wave.wavelength),

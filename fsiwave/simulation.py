@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from fsiwave import __version__
+from fsiwave.io.provenance import git_commit
 from fsiwave.analysis.harmonics import HarmonicFit, fit_last_periods
 from fsiwave.errors import SimulationError
 from fsiwave.io.runfile import RunWriter
@@ -327,7 +328,8 @@ class Simulation:
                        "vel": np.asarray(self._profile, dtype=float)}
         attrs = {
             "particles": particles, "steps": total_steps, "wall_seconds": float(wall),
-            "particle_steps_per_second": float(rate), "version": __version__, "config": dump_toml(config),
+            "particle_steps_per_second": float(rate), "version": __version__, "commit": git_commit(),
+            "config": dump_toml(config),
             "target_amplitude": float(scene.target_amplitude), "theory_amplitude": float(scene.theory_amplitude),
             "omega": float(scene.omega), "period": float(scene.period), "status": status,
             "sample_dt": float(self.sample_dt), "fit_periods": float(config.output.fit_periods),

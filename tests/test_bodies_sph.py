@@ -116,9 +116,10 @@ def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
     # the box's faces halfway between fluid lattice nodes (a whole number of spacings from the tank's edges)
     scene = build_scene(load_config(overrides=[
         "tank.dim=3", "tank.width=0.36", 'tank.sides="periodic"', "tank.depth=0.3", "tank.length=0.64",
-        "wave.wavelength=0.64", "wave.amplitude=0", "output.probes_x=[0.1]", f"sph.dx={DX}", "sph.h_factor=2.0",
+        "wave.wavelength=0.64", "wave.amplitude=0", "output.probes_x=[0.1]", f"sph.dx={DX}",
         f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.32", "body.cog=[0.0, 0.05, 0.0]",
-        'body.dofs=["heave"]', "body.release=1.0"]))
+        'body.dofs=["heave"]', "body.release=1.0",
+        "sph.settle=false"]))  # the hull's lattice against the lattice fluid it was carved from
     body = scene.driven[-1]
     solver = Solver(scene.particles, scene.params, driven=list(scene.driven))
     solver.advance(0.005)
@@ -168,8 +169,9 @@ def test_settling_damps_only_while_the_body_is_held(tmp_path):
     box_mesh(0.32, 0.2, 0.2).export(mesh)
     scene = build_scene(load_config(overrides=[
         "tank.depth=0.3", "tank.length=1.2", "wave.wavelength=1.2", "wave.amplitude=0", "output.probes_x=[0.1]",
-        f"sph.dx={DX}", "sph.h_factor=2.0", f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.6",
-        "body.cog=[0.0, 0.06]", 'body.dofs=["heave", "pitch"]', "body.release=0.02", "body.settle=40"]))
+        f"sph.dx={DX}", f'body.mesh="{mesh.as_posix()}"', "body.draft=0.1", "body.x=0.6",
+        "body.cog=[0.0, 0.06]", 'body.dofs=["heave", "pitch"]', "body.release=0.02", "body.settle=40",
+        "sph.settle=false"]))  # the hull carved from the lattice whose hydrostatic pressure it was placed in
     settle, body = scene.driven[-2], scene.driven[-1]
     assert isinstance(settle, SettlingDamping) and (settle.sigma, settle.until) == (40.0, 0.02)
     assert set(scene.particles.group[scene.particles.kind == BODY].tolist()) == {len(scene.driven) - 1}

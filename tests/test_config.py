@@ -111,7 +111,7 @@ def test_bad_values_rejected(assignment, message):
     (["output.probes_x=[]"], "output.probes_x: at least one probe"),
     (["wave.amplitude=0.08"], "wave.amplitude: wave height 2a/λ = 0.08 exceeds the breaking limit"),
     (["wave.amplitude=0.3", "wave.wavelength=20", "tank.length=20"], "wave.amplitude: must be smaller than tank.depth"),
-    (["output.fit_periods=8"], "output.fit_periods: the fit window"),
+    (["wave.start=\"rest\"", "output.fit_periods=8"], "output.fit_periods: the fit window"),
     (["output.fit_periods=0.5", "run.periods=3.5"], "output.fit_periods: must be >= 1"),
     (["tank.dim=3"], "tank.width: must be >= 4 sph.dx"),
     (["wave.bottom=segments", "wave.segments=150"], "wave.segments: plates of"),

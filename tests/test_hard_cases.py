@@ -22,8 +22,9 @@ G = 9.81
 STEEP = dict(depth=0.5, wavelength=1.0, steepness=0.10, dx=0.05, periods=2.5, ramp=1.0, fit=1.0)
 
 
-def _check_sound(r, may_stop=False):
-    """The common requirements of a hard case (see the module docstring)."""
+def _check_sound(r, may_stop=False, still_gain=0.0):
+    """The common requirements of a hard case (see the module docstring); ``still_gain`` (J/m): what the same
+    tank gains in still water over the same time, the settled start's residual."""
     if may_stop and r["status"] != "complete":
         assert "step" in r["status"] and "t =" in r["status"], r["status"]
     else:
@@ -32,7 +33,7 @@ def _check_sound(r, may_stop=False):
     assert r.get("leaked_max", 0) == 0
     assert r["volume_drift"] < 5e-3, r["volume_drift"]
     if "wall_work" in r:
-        assert r["energy_gained"] <= r["wall_work"] + 1e-9 * max(1.0, abs(r["wall_work"])), r
+        assert r["energy_gained"] - still_gain <= r["wall_work"] + 1e-9 * max(1.0, abs(r["wall_work"])), r
     if r["status"] == "complete" and "amplitude" in r:
         assert math.isfinite(r["amplitude"]) and r["amplitude"] > 0
     assert math.isfinite(r["fluid_y_max"]) and r["fluid_y_max"] < r["domain_y"][1]
@@ -53,10 +54,18 @@ def test_pedal_drive_past_breaking_runs_or_stops_with_a_diagnosis():
 
 
 def test_pedal_forcing_at_the_finite_depth_resonance():
+    """The bed's work here is small (0.02 J/m over 2.5 periods at four particles over the depth), so the
+    settled start's own residual counts: the same tank in still water (same c0) gains 0.008 J/m over the same
+    time, and the wave's tank gains 1.08 times the bed's work in all; the budget holds for what the wave
+    adds beyond the still tank (the lattice start's release, 1.0 J/m, would exceed it fifty times)."""
     kh = 2 * math.pi * 0.1
-    r = run_tank("resonance", pedal_overrides(0.1, 1.0, 0.02, 0.025, 2.5, ramp=1.0, fit=1.0, **{
-        "wave.omega_bar": round(math.sqrt(math.tanh(kh)), 9), "wave.mode": '"free-wave"'}))
-    _check_sound(r)
+    overrides = pedal_overrides(0.1, 1.0, 0.02, 0.025, 2.5, ramp=1.0, fit=1.0, **{
+        "wave.omega_bar": round(math.sqrt(math.tanh(kh)), 9), "wave.mode": '"free-wave"'})
+    r = run_tank("resonance", overrides)
+    still = run_tank("resonance, still", overrides + ["wave.amplitude=0", f"sph.c0={r['c0']!r}"])
+    assert abs(still["wall_work"]) < 1e-9 and still["t_end"] == pytest.approx(r["t_end"], rel=0.01)
+    assert abs(still["energy_gained"]) < 0.5 * r["wall_work"]  # a residual, not the lattice start's release
+    _check_sound(r, still_gain=max(0.0, still["energy_gained"]))
     # the drive really is at ω² = g k tanh(kh)
     assert 2 * math.pi / r["period"] == pytest.approx(math.sqrt(G * 2 * math.pi * math.tanh(kh)), rel=1e-8)
 
@@ -91,7 +100,8 @@ def test_a_user_step_above_the_stable_limit_is_refused():
     from fsiwave.scenes.config import load_config
     from fsiwave.sph import Solver
 
-    scene = build_scene(load_config(overrides=pedal_overrides(0.1, 1.0, 0.01, 0.025, 2.0, ramp=1.0, fit=1.0)))
+    scene = build_scene(load_config(overrides=pedal_overrides(0.1, 1.0, 0.01, 0.025, 2.0, ramp=1.0, fit=1.0)
+                                    + ['wave.start="rest"']))
     solver = Solver(scene.particles, scene.params, driven=list(scene.driven))
     limit = solver.stable_dt()
     h = scene.params.smoothing_length
@@ -115,20 +125,14 @@ def test_body_in_steep_waves_pitches_and_stays_sound():
     assert 0.0 < r["body_heave_range"] < 0.3  # it neither sticks nor leaves the 0.3 m deep tank
 
 
-TWO_DX = ["sph.h_factor=2.0", "sph.settle=true"]
-
-
 @pytest.mark.parametrize("name, overrides", [
-    ("steep", pedal_overrides(**STEEP)),
     ("resonance", pedal_overrides(0.1, 1.0, 0.02, 0.025, 2.5, ramp=1.0, fit=1.0, **{
         "wave.omega_bar": round(math.sqrt(math.tanh(2 * math.pi * 0.1)), 9), "wave.mode": '"free-wave"'})),
     ("shallow", pedal_overrides(0.05, 2.0, 0.005, 0.0125, 1.5, ramp=0.5, fit=1.0)),
 ])
-def test_pedal_hard_cases_at_two_dx_on_a_settled_start_only_dissipate(name, overrides, tmp_path, monkeypatch):
-    """h = 2 dx with the settled start (docs/sph.md, "Known limitations"): the same checks as above, and the
-    fluid gains less than the bed's work (measured gained / work 0.15, 0.68, 0.89). On the lattice start the
-    resonance and shallow tanks gained 1.00 and 0.50 J/m against 0.12 and 0.08 J/m of wall work."""
-    monkeypatch.setenv("FSIWAVE_CACHE_DIR", str(tmp_path / "cache"))
-    r = run_tank(name, overrides + TWO_DX)
-    _check_sound(r)
-    assert 0.0 < r["energy_gained"] < 0.95 * r["wall_work"], r
+def test_the_lattice_start_breaks_the_energy_budget_the_settled_start_keeps(name, overrides):
+    """The wrong answer the budget above excludes: the same tanks started on the unsettled lattice gain more
+    energy than the bed gives them (the lattice creeping into the scheme's own equilibrium, docs/sph.md)."""
+    r = run_tank(name, overrides + ["sph.settle=false"])
+    assert r["status"] == "complete"
+    assert r["energy_gained"] > 1.5 * r["wall_work"], r

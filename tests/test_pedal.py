@@ -16,7 +16,7 @@ def _scene(*overrides):
 
 
 def test_particle_blocks_fill_the_tank():
-    scene = _scene("sph.dx=0.02", "sph.settle=false")  # the lattice as built
+    scene = _scene("sph.dx=0.02", "sph.settle=false", "wave.start=rest")  # the lattice as built
     p = scene.particles
     nx, ny = 100, 10  # L/dx, h/dx
     hf = scene.config.sph.h_factor
@@ -41,7 +41,7 @@ def test_particle_blocks_fill_the_tank():
 
 def test_inviscid_deep_water_orbit_is_airy_at_the_bottom():
     """α = ν = 0: the design is the Airy deep-water orbit x_b = y_b = a e^{-kh} and η = a (e^{kh} gain)."""
-    scene = _scene("sph.alpha=0", "sph.nu=0")
+    scene = _scene("sph.alpha=0", "sph.nu=0", "wave.start=rest")  # the ramped start
     k = 2 * math.pi / 2.0
     assert scene.omega == pytest.approx(math.sqrt(G * k))
     assert scene.theory.x_b == pytest.approx(0.02 * math.exp(-k * 0.2), rel=1e-9)
@@ -53,14 +53,14 @@ def test_inviscid_deep_water_orbit_is_airy_at_the_bottom():
 
 
 def test_theory_gets_the_viscosity_the_sph_scheme_has():
-    scene = _scene("sph.alpha=0.02", "sph.nu=1e-6", "sph.dx=0.02")
+    scene = _scene("sph.alpha=0.02", "sph.nu=1e-6", "sph.dx=0.02", "wave.start=rest")  # c0 of the still column
     c0 = 10 * math.sqrt(G * 0.2)  # sound_speed(h): the long-wave speed dominates 2aω here
     assert scene.params.c0 == pytest.approx(c0)
     hf = scene.config.sph.h_factor
     nu = 0.02 * hf * 0.02 * c0 / 8 + 1e-6  # α h c0 / 8 (2D) + laminar
     assert scene.theory.nu == pytest.approx(nu)
     assert scene.info["nu_effective"] == pytest.approx(nu)
-    explicit = _scene("sph.c0=30", "sph.dx=0.02")
+    explicit = _scene("sph.c0=30", "sph.dx=0.02", "wave.start=rest")
     assert explicit.params.c0 == 30 and explicit.theory.nu == pytest.approx(explicit.config.sph.alpha * hf * 0.02 * 30 / 8)
 
 
@@ -163,17 +163,18 @@ def test_reduced_pedal_tank_matches_linear_theory():
 
 @pytest.mark.parametrize("lattice, tolerance", [("fixed", 0.04), ("material", None)])
 def test_deep_water_design_matches_theory_on_the_fixed_bed_lattice(lattice, tolerance):
-    """The paper's deep-water design at ω̄ = 1 in a shallow tank (h/λ = 0.05, 4 particles over the depth,
-    h_sml = 2 dx, steady start, 6 periods). The forced response there multiplies a free-wave frequency error
-    by 0.9, and this scheme's free wave is 2.3 % fast at 5 particles over the depth (docs/tank.md), so about
-    +2 % is the expected error and 4 % the tolerance; measured +1.8 %, probe spread 1.2 %. On the material
-    lattice the stretching of the bed's particle spacing acts through the continuity equation over a whole
-    kernel support and the same tank is +10.3 % (checked here to stay above the tolerance)."""
+    """The paper's deep-water design at ω̄ = 1 in a shallow tank (h/λ = 0.05, 8 particles over the depth,
+    steady start, 6 periods). The forced response there multiplies a free-wave frequency error by 0.9, and
+    this scheme's free wave is 2.3 % fast at 5 particles over the depth (docs/tank.md), so about +2 % is the
+    expected error and 4 % the tolerance; measured +1.5 %, probe spread 1.5 % (at 4 particles over the depth,
+    where the kernel spans the whole depth, +1.8 % but a spread that grows to 5 % by the sixth period). On the
+    material lattice the stretching of the bed's particle spacing acts through the continuity equation over a
+    whole kernel support and the tank is well above the tolerance (+10.3 % at 4 particles over the depth)."""
     from fsiwave.simulation import Simulation
 
     config = load_config(overrides=[
-        "tank.depth=0.05", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005", "sph.dx=0.0125",
-        "sph.h_factor=2.0", "wave.start=steady", "run.periods=6", "output.fit_periods=4",
+        "tank.depth=0.05", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005", "sph.dx=0.00625",
+        "run.periods=6", "output.fit_periods=4",
         "output.probes_x=[0.125, 0.375, 0.625, 0.875]", f"wave.bed_lattice={lattice}", "sph.threads=1"])
     result = Simulation(build_scene(config), write=False, progress=False).run()
     error = result.mean_amplitude / result.theory_amplitude - 1
@@ -247,9 +248,11 @@ def test_steady_start_places_the_fluid_on_the_airy_wave_with_its_lagrangian_pres
     from fsiwave.sph.eos import density_from_pressure
     from fsiwave.theory import airy
 
-    rest = _scene("sph.alpha=0", "sph.nu=0", "tank.depth=1.0", "sph.dx=0.05", "output.probes_x=[1.0]")
+    # on the lattice, whose rest pressure is -ρ g y (a settled start adds the same wave to its own rest state)
+    rest = _scene("sph.alpha=0", "sph.nu=0", "tank.depth=1.0", "sph.dx=0.05", "output.probes_x=[1.0]", "sph.settle=false",
+                  "wave.start=rest")
     warm = _scene("sph.alpha=0", "sph.nu=0", "tank.depth=1.0", "sph.dx=0.05", "output.probes_x=[1.0]",
-                  "wave.start=steady", "run.periods=2", "output.fit_periods=2")
+                  "wave.start=steady", "run.periods=2", "output.fit_periods=2", "sph.settle=false")
     k, a, omega = math.pi, 0.02, math.sqrt(G * math.pi)
     assert warm.driven[0].ramp.duration == 0.0 and warm.info["start"] == "steady"
     fluid = rest.particles.kind == FLUID
@@ -271,7 +274,7 @@ def test_steady_start_places_the_fluid_on_the_airy_wave_with_its_lagrangian_pres
 
     h, c0 = 0.1, 20.0
     shallow = _scene("tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.005",
-                     "sph.dx=0.02", "output.probes_x=[0.5]")
+                     "sph.dx=0.02", "output.probes_x=[0.5]", "sph.settle=false", "wave.start=rest")
     k = 2 * math.pi
     p = steady_wave_particles(shallow.particles, airy(h, k, 0.005, g=G), k, 1.0, c0)
     fluid = shallow.particles.kind == FLUID
@@ -292,4 +295,8 @@ def test_steady_start_key_is_validated():
     # Without a ramp, a fit window may start at t = 0; a rest start still needs it after the ramp.
     load_config(overrides=["wave.start=steady", "run.periods=3", "output.fit_periods=3"])
     with pytest.raises(ConfigError, match="output.fit_periods"):
-        load_config(overrides=["run.periods=3", "output.fit_periods=3"])
+        load_config(overrides=["wave.start=rest", "run.periods=3", "output.fit_periods=3"])
+    # auto (the default): steady in a pedal tank, rest in a paddle tank and in still water
+    assert load_config().start == "steady"
+    assert load_config(overrides=["tank.kind=paddle", "tank.length=6.0"]).start == "rest"
+    assert load_config(overrides=["wave.amplitude=0"]).start == "rest"

@@ -81,9 +81,11 @@ length = 2.0
 [wave]
 wavelength = 1.0
 amplitude = 0.0075
+start = "rest"
 [sph]
 dx = 0.02
 threads = 1
+settle = false
 [output]
 probes_x = [1.0]
 [body]
@@ -178,6 +180,8 @@ cog = [0.0, 0.05]
 [sweep]
 wavelengths = [1.8]
 steepness = 0.015
+run_periods = 5
+fit_periods = 3
 """
 
 
@@ -210,15 +214,17 @@ def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
 
 def test_calibrated_pedal_point_meets_its_incident_target():
     """``sweep.calibrate``: the body-free run is repeated with the amplitude scaled by target / measured.
-    The reduced tank (one wavelength, no relaxation zone, 3 particles over the draft) overshoots its target
-    by about 20 % uncalibrated (gain 0.83); calibrated, the incident wave at the body must be within the 3 %
-    the pedal tank is asked for (the residual is the tank's departure from linearity: a beat with the free
-    mode in the short fit window), and the RAO, normalised by the measured wave, stays within the reduced
-    point's 20 % of the periodic-tank reference (test above; 0.96 against 0.95 uncalibrated)."""
+    At the default scheme the reduced tank's wave is within 3 % of its target uncalibrated, which leaves the
+    calibration nothing to show; with h = 1.3 dx and α = 0.01 (one wavelength, no relaxation zone, 3 particles
+    over the draft)
+    it overshoots by about 20 % (gain 0.83), and calibrated the incident wave at the body must be within the
+    3 % the pedal tank is asked for (the residual is the tank's departure from linearity: a beat with the free
+    mode in the short fit window)."""
     from fsiwave.rao import run_rao_point
     from fsiwave.sweep import SweepPoint
 
-    text = REDUCED.replace("steepness = 0.015", "steepness = 0.015\ncalibrate = true")
+    text = REDUCED.replace("steepness = 0.015", "steepness = 0.015\ncalibrate = true").replace(
+        "threads = 1", "threads = 1\nh_factor = 1.3\nalpha = 0.01")
     row = run_rao_point(SweepPoint("pedal", 0, wavelength=1.8), load_config(text=text, sweep_base=True),
                         relaxation=False)
     assert row["calibration_gain"] < 0.9  # the uncalibrated wave was more than 10 % high: there was work to do
@@ -356,8 +362,8 @@ def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
 def test_sweep_base_needs_no_wave_of_its_own_but_its_other_keys_are_checked(tmp_path, monkeypatch, capsys):
     """Every sweep point sets its own tank length, wavelength, body position and probes, so a sweep file
     whose wave does not fit its tank (1.7 m in 1.8 m), with a probe and the body beyond the tank's end, runs;
-    a bad key no point sets (sph.dx) is still refused before any run, and so is a point whose fit window
-    would start inside the ramp, each with exit code 2 and the key named."""
+    a bad key no point sets (sph.dx) is still refused before any run, and so is a fit window longer than the
+    run (sweep.fit_periods > sweep.run_periods), each with exit code 2 and the key named."""
     import fsiwave.rao.study as rao_study
     from fsiwave.cli import main
 
@@ -373,7 +379,7 @@ def test_sweep_base_needs_no_wave_of_its_own_but_its_other_keys_are_checked(tmp_
     assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "a"), "--quiet", "--workers", "1"]) == 0
     assert len(calls) == 1
     for bad, key in ((loose.replace("dx = 0.025", "dx = -0.025"), "sph.dx"),
-                     (loose.replace("ramp_periods = 1.0", "ramp_periods = 4.5"), "output.fit_periods")):
+                     (loose.replace("fit_periods = 3\n", "fit_periods = 9\n"), "sweep.fit_periods")):
         scene.write_text(bad)
         assert main(["rao", "--config", str(scene), "--out", str(tmp_path / "b"), "--quiet", "--workers", "1"]) == 2
         assert key in capsys.readouterr().err

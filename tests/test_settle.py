@@ -2,6 +2,7 @@
 still, where the lattice start creeps and releases energy it was never given; the settled state is cached
 by tank and spacing and reloaded bit for bit; bad settling input is refused naming the argument."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -15,8 +16,9 @@ from fsiwave.sph.state import FLUID
 
 # four particles over a 0.1 m depth at h = 2 dx: the kernel spans the column, the start's creep is largest
 STILL = ["tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0", "sph.dx=0.025",
-         "sph.h_factor=2.0", "sph.threads=1", "run.periods=2.5", "wave.ramp_periods=1.0", "output.fit_periods=1.0",
+         "sph.threads=1", "run.periods=2.5", "wave.ramp_periods=1.0", "output.fit_periods=1.0",
          "output.probes_x=[0.25, 0.75]"]
+LATTICE = STILL + ["sph.settle=false"]
 
 
 @pytest.fixture(autouse=True)
@@ -35,11 +37,12 @@ def _creep(scene, seconds=2.0):
 
 def test_settled_still_water_stays_still_where_the_lattice_start_creeps():
     dx = 0.025
-    lattice = build_scene(load_config(overrides=STILL))
-    settled = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    lattice = build_scene(load_config(overrides=LATTICE))
+    settled = build_scene(load_config(overrides=STILL))
     assert "settle_time" not in lattice.info
     assert settled.info["settle_converged"] and not settled.info["settle_cached"]
-    assert settled.info["settle_strip_particles"] == lattice.particles.n // 2  # 20 of the 40 cells along x
+    # the strip: the fewest columns that divide the tank's 40 and hold three neighbour cells (4.6 dx each at h = 2 dx)
+    assert settled.info["settle_strip_particles"] == lattice.particles.n // 2
     rise_lattice, gain_lattice = _creep(lattice)
     rise_settled, gain_settled = _creep(settled)
     print(f"2 s of still water: centre of mass {rise_lattice / dx:+.4f} dx, energy {gain_lattice:+.4f} J/m from "
@@ -56,16 +59,21 @@ def test_settled_still_water_stays_still_where_the_lattice_start_creeps():
     assert np.all(settled.particles.pos[~walls, 1] > -0.1) and np.all(settled.particles.pos[~walls, 1] < 0.02)
 
 
-def test_a_periodic_tank_settled_as_a_strip_matches_the_whole_tank_settled():
-    """The tank repeats every 20 cells along x, and so does its equilibrium: the strip's settled state,
-    tiled, is the whole tank's (settled directly, at twice the cost) to a small fraction of a spacing."""
+@pytest.mark.parametrize("columns, strip_columns", [(40, 20), (39, 14)])
+def test_a_periodic_tank_settled_as_a_strip_matches_the_whole_tank_settled(columns, strip_columns):
+    """The tank is the same in every column, and so is its equilibrium: the strip's settled state, tiled, is
+    the whole tank's (settled directly) to a small fraction of a spacing, whether the strip divides the
+    tank (40 columns: 20) or not (39 columns, no divisor from 14 to 19: the 14-column strip is tiled column
+    for column)."""
     dx = 0.025
-    lattice = build_scene(load_config(overrides=STILL))
-    tiled = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    length = [f"tank.length={columns * dx:g}", f"wave.wavelength={columns * dx:g}"]
+    lattice = build_scene(load_config(overrides=LATTICE + length))
+    tiled = build_scene(load_config(overrides=STILL + length))
+    assert tiled.info["settle_strip_particles"] * columns == lattice.particles.n * strip_columns
     whole, _ = settled_whole(lattice.particles, lattice.params, 0.1)
     fluid = lattice.particles.kind == FLUID
     gap = np.abs(tiled.particles.pos[fluid] - whole.pos[fluid])
-    gap[:, 0] = np.minimum(gap[:, 0], 1.0 - gap[:, 0])  # the tank is periodic over 1 m
+    gap[:, 0] = np.minimum(gap[:, 0], columns * dx - gap[:, 0])  # the tank is periodic
     moved = np.abs(whole.pos[fluid] - lattice.particles.pos[fluid]).max()
     print(f"strip against whole tank: {gap.max() / dx:.2e} dx apart; the settling moved particles {moved / dx:.3f} dx")
     assert moved > 0.05 * dx  # the settling did something to compare
@@ -73,13 +81,27 @@ def test_a_periodic_tank_settled_as_a_strip_matches_the_whole_tank_settled():
     np.testing.assert_allclose(tiled.particles.rho[fluid], whole.rho[fluid], rtol=1e-6)
 
 
+def test_a_strip_that_settled_unlike_in_its_columns_is_not_tiled_column_for_column():
+    """Column-for-column tiling holds only for a strip whose columns all settled alike; one particle of a
+    lattice strip moved off its twins' displacement (as the 3D lattice's rearrangement does) is caught."""
+    from fsiwave.scenes.settling import _alike_in_every_column
+
+    strip = build_scene(load_config(overrides=LATTICE + ["tank.length=0.35", "wave.wavelength=0.35", "output.probes_x=[0.1]"])).particles
+    alike = dataclasses.replace(strip, pos=strip.pos + np.array([0.0, 1e-3]) * (strip.kind == FLUID)[:, None])
+    wrap = np.array([0.35, 0.0])
+    assert _alike_in_every_column(strip, alike, wrap, [0], 0.025)
+    unlike_pos = alike.pos.copy()
+    unlike_pos[np.flatnonzero(strip.kind == FLUID)[7], 0] += 0.01 * 0.025
+    assert not _alike_in_every_column(strip, dataclasses.replace(strip, pos=unlike_pos), wrap, [0], 0.025)
+
+
 def test_a_settled_paddle_tank_moves_only_its_fluid():
     """A paddle tank (walls at both ends, not periodic) is settled whole."""
     paddle = ['tank.kind="paddle"', "tank.depth=0.1", "tank.length=1.5", "wave.wavelength=0.75", "sph.dx=0.025",
-              "sph.h_factor=2.0", "sph.threads=1", "wave.amplitude=0", "output.probes_x=[0.5]",
+              "sph.threads=1", "wave.amplitude=0", "output.probes_x=[0.5]",
               "run.periods=3", "wave.ramp_periods=1", "output.fit_periods=1"]
-    lattice = build_scene(load_config(overrides=paddle))
-    settled = build_scene(load_config(overrides=paddle + ["sph.settle=true"]))
+    lattice = build_scene(load_config(overrides=paddle + ["sph.settle=false"]))
+    settled = build_scene(load_config(overrides=paddle))
     assert settled.info["settle_converged"] and "settle_strip_particles" not in settled.info
     walls = lattice.particles.kind != FLUID
     np.testing.assert_array_equal(settled.particles.pos[walls], lattice.particles.pos[walls])
@@ -88,10 +110,10 @@ def test_a_settled_paddle_tank_moves_only_its_fluid():
 
 
 def test_a_settled_start_is_cached_by_tank_and_spacing_and_reloaded_bit_for_bit():
-    first = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    first = build_scene(load_config(overrides=STILL))
     files = list(cache_dir().glob("*.npz"))
     assert len(files) == 1 and not first.info["settle_cached"]
-    again = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    again = build_scene(load_config(overrides=STILL))
     assert again.info["settle_cached"]
     np.testing.assert_array_equal(again.particles.pos, first.particles.pos)
     np.testing.assert_array_equal(again.particles.rho, first.particles.rho)
@@ -101,7 +123,7 @@ def test_a_settled_start_is_cached_by_tank_and_spacing_and_reloaded_bit_for_bit(
     assert len(list(cache_dir().glob("*.npz"))) == 2
     # a damaged file is not trusted: the state is computed again, to the same bits
     files[0].write_bytes(b"not an npz file")
-    redone = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    redone = build_scene(load_config(overrides=STILL))
     assert not redone.info["settle_cached"]
     np.testing.assert_array_equal(redone.particles.pos, first.particles.pos)
 
@@ -110,7 +132,7 @@ def test_the_steady_start_puts_the_linear_wave_on_the_settled_pressure():
     """In deep water the wave's Lagrangian pressure change p_dyn - rho g xi_y is small (paths are nearly
     isobars): the steady start must add it to the settled pressure, not rebuild the lattice's rho g d."""
     wave = [o for o in STILL if not o.startswith("wave.amplitude")] + ["wave.amplitude=0.002", 'wave.start="steady"']
-    settled = build_scene(load_config(overrides=STILL + ["sph.settle=true"]))
+    settled = build_scene(load_config(overrides=STILL))
     steady = build_scene(load_config(overrides=wave + ["sph.settle=true"]))
     fluid = settled.particles.kind == FLUID
     dp = steady.particles.pressure[fluid] - settled.particles.pressure[fluid]

@@ -49,12 +49,13 @@ def test_body_in_a_3d_tank_sits_on_the_centreline(tmp_path):
     mesh = tmp_path / "box.stl"
     box_mesh(0.32, 0.2, 0.2).export(mesh)
     with pytest.warns(UserWarning, match="particle spacings thick"):  # 4 spacings wide at dx = 0.05 m: coarse on purpose
-        scene = _scene("tank.dim=3", "tank.width=0.5", 'tank.sides="periodic"', "tank.depth=0.3", "tank.length=1.0",
+        # (the tank 0.7 m wide: a periodic axis holds three neighbour cells, 0.69 m at h = 2 dx)
+        scene = _scene("tank.dim=3", "tank.width=0.7", 'tank.sides="periodic"', "tank.depth=0.3", "tank.length=1.0",
                        "wave.wavelength=1.0", "wave.amplitude=0", "output.probes_x=[0.25]", "sph.dx=0.05",
                        f'body.mesh="{mesh}"', "body.draft=0.1", "body.x=0.5", "body.cog=[0.0, 0.05, 0.0]",
-                       'body.dofs=["heave", "roll", "pitch"]')
+                       'body.dofs=["heave", "roll", "pitch"]', "sph.settle=false")  # geometry only
     body = scene.driven[-1]
-    assert body.x[0] == pytest.approx(0.5) and body.x[2] == pytest.approx(0.25)
+    assert body.x[0] == pytest.approx(0.5) and body.x[2] == pytest.approx(0.35)
     # G sits 0.05 m above the keel, the keel at the draft below the still surface
     assert body.x[1] == pytest.approx(-0.1 + 0.05, abs=1e-9)
     # the mean water level is watched away from the hull's waterline (0.34-0.66 m), where the surface is the hull

@@ -12,9 +12,10 @@ import numpy as np
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.sph import Solver
 
-# the very shallow hard case (h/λ = 0.025, four particles over the depth) at h = 2 dx on a settled start
+# the very shallow hard case (h/λ = 0.025, four particles over the depth), ramped up from rest on the
+# default settled start, so that the bed's work builds the wave
 SHALLOW = ["tank.depth=0.05", "tank.length=2.0", "wave.wavelength=2.0", "wave.amplitude=0.005", "sph.dx=0.0125",
-           "sph.h_factor=2.0", "sph.settle=true", "sph.threads=1", "wave.ramp_periods=0.5", "run.periods=1.5",
+           'wave.start="rest"', "sph.threads=1", "wave.ramp_periods=0.5", "run.periods=1.5",
            "output.fit_periods=1.0", "output.probes_x=[0.5, 1.5]"]
 
 

@@ -45,7 +45,7 @@ def run(args) -> int:
             print(f"{r['method']:6s} T = {r['period']:.4g} s  λ/L = {r['wavelength'] / study.body_length:5.2f}  "
                   f"heave {r['heave_amplitude']:.3f}  pitch {r['pitch_amplitude']:.3f}  "
                   f"incident {r['incident_amplitude'] * 1e3:.2f} mm ({100 * r['incident_error']:+.1f} % vs target)"
-                  + ("" if r.get("steady", True) else "  not steady (raise run.periods)"))
+                  + ("" if r.get("steady", True) else "  not steady (raise sweep.run_periods)"))
         paths = study.paths
         print(f"wrote {paths['csv']}, {paths['h5']}, {paths['png']}", file=sys.stderr)
     return 0

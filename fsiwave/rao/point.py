@@ -8,7 +8,7 @@ One point (SI units):
   (:func:`fsiwave.scenes.body.start_with_pedal_wave`); a relaxation zone centred half a tank away
   (±(L/2 − B/2 − g λ), B the hull length, g = ``sweep.relaxation_gap``, default 1/2) relaxes the fluid
   velocity toward the pedal theory's field at rate up to 3ω, so the body's own waves do not circulate.
-  Fit window: the last ``output.fit_periods`` periods.
+  Run length and fit window: ``sweep.run_periods`` and the last ``sweep.fit_periods`` periods.
 - **paddle**: the paddle tank of the config's ``[paddle]``/``[beach]`` sections, the body 2λ (at least
   3h) from the paddle, the absorber behind it; the fit window ends when the wave reflected by the body
   and re-reflected by the paddle is back at the body (3 x_b / c_g after the ramp's middle) and starts
@@ -69,9 +69,9 @@ def point_config(base, point, min_wavelengths: int = 1):
         x_b = 0.5 * length
         values = {"tank.kind": "pedal", "tank.length": length, "wave.wavelength": lam,
                   "wave.amplitude": 0.5 * sweep.steepness * lam, "wave.omega_bar": 1.0, "wave.mode": "deep-water",
-                  "body.x": x_b}
-        ramp = base.wave.ramp_periods
-        periods, fit = base.run.periods, base.output.fit_periods
+                  "body.x": x_b, "wave.start": "rest"}  # run_rao_point starts it inside the wave (start_with_pedal_wave)
+        ramp = 0.0  # the point starts inside its steady wave: nothing ramps
+        periods, fit = sweep.run_periods, sweep.fit_periods
     elif point.method == "paddle":
         if point.wavelength is not None:
             lam = point.wavelength

@@ -41,11 +41,9 @@ def load_study(path, overrides=()):
     from fsiwave.scenes.config import ConfigError, load_config
 
     path = Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise ConfigError(f"--config: file {str(path)!r} not found") from None
-    base = load_config(text=text, overrides=overrides, sweep_base=True)
+    if not path.is_file():
+        raise ConfigError(f"--config: file {str(path)!r} not found")
+    base = load_config(path, overrides=overrides, sweep_base=True)
     if not base.body.mesh:
         raise ConfigError("body.mesh: an RAO sweep needs a body (set [body] mesh and draft)")
     return base

@@ -235,13 +235,15 @@ def start_with_pedal_wave(scene: Scene) -> Scene:
     solution's displacement at t = 0 and given its velocity and pressure (``scene.theory.response``, see
     :func:`fsiwave.scenes.pedal.steady_wave_particles`), and the bottom starts on its orbit without a ramp,
     so the transient is only the discretisation's adjustment. Raises ValueError for a scene that is not a
-    pedal tank or already has a body.
+    pedal tank, already has a body or already starts inside its wave.
     """
     config = scene.config
     if config.tank.kind != "pedal" or scene.theory is None or not hasattr(scene.theory, "response"):
         raise ValueError("scene: a pedal-tank scene is needed to start inside the pedal wave")
     if scene_body(scene) is not None:
         raise ValueError("scene: start the wave before attaching the body (the hull carving follows the surface)")
+    if scene.info.get("start") == "steady":
+        raise ValueError("wave.start: the scene already starts inside its wave; build it with wave.start = \"rest\"")
     from fsiwave.scenes.pedal import steady_wave_particles
     from fsiwave.sph import sound_speed
 

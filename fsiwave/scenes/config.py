@@ -114,9 +114,10 @@ class WaveConfig:
     ramp_periods: float = _key(3.0, "duration of the smooth start-up ramp of the wavemaker (periods)")
     pedal_diameter: float = _key(0.0, "prescribed circular pedal orbit diameter (m); 0 = designed from the "
                                  "amplitude (else the theory predicts the amplitude)")
-    start: str = _key("rest", "pedal tank start: rest (still water, wavemaker ramped up over ramp_periods) or "
-                      "steady (fluid and bottom already in the steady linear pedal wave, no ramp)",
-                      choices=("rest", "steady"))
+    start: str = _key("auto", "start: rest (still water, wavemaker ramped up over ramp_periods), steady (pedal "
+                      "tank only: fluid and bottom already in the steady linear pedal wave, no ramp) or auto "
+                      "(steady in a pedal tank, whose resonant response would otherwise take tens of periods "
+                      "to build up; rest in a paddle tank)", choices=("auto", "rest", "steady"))
 
 
 @dataclass(frozen=True)
@@ -129,7 +130,7 @@ class SPHConfig:
     alpha: float = _key(SPHParams.alpha, "artificial viscosity coefficient α (acts like ν = α h c0 / 8 in 2D, /10 in 3D)")
     nu: float = _key(0.0, "laminar kinematic viscosity (m^2/s), added to the artificial one")
     delta: float = _key(SPHParams.delta, "density diffusion coefficient δ")
-    settle: bool = _key(False, "start from the fluid settled into the scheme's own hydrostatic equilibrium (still "
+    settle: bool = _key(True, "start from the fluid settled into the scheme's own hydrostatic equilibrium (still "
                         "walls, computed once per tank and spacing and cached): still water then stays still")
     shifting: float = _key(SPHParams.shifting, "particle shifting coefficient (0 = off, 1 = the δ+-SPH shifting of Sun et al. 2017)")
     c0: float = _key(0.0, "numerical sound speed (m/s); 0 = automatic from depth and orbital velocity")
@@ -199,8 +200,9 @@ class BodyConfig:
                          "(1/s): the fluid carved around the hull settles without pressure pulses; 0 = off")
     heave_offset: float = _key(0.0, "start the body this far above (negative: below) its equilibrium (m), "
                                "e.g. for a heave decay test; the fluid is carved around the offset hull")
-    slip: str = _key("tank", "wall condition on the hull: tank (the tank walls' own: no-slip in a pedal tank, "
-                     "free-slip in a paddle tank), no-slip or free-slip", choices=("tank", "no-slip", "free-slip"))
+    slip: str = _key("free-slip", "wall condition on the hull: free-slip (the inviscid hull of potential flow, "
+                     "which the RAO validations use), no-slip, or tank (the tank walls' own: no-slip in a pedal tank, "
+                     "free-slip in a paddle tank)", choices=("tank", "no-slip", "free-slip"))
     sampling: str = _key("lattice", "3D hull particles: lattice (Cartesian nodes of spacing dx inside the hull, "
                          "volume dx^3 each) or surface (layers under a dart-thrown surface sample)",
                          choices=("lattice", "surface"))
@@ -218,7 +220,11 @@ class SweepConfig:
     periods: list = _key([], "wave periods to sweep (s)", kind=float)
     wavelengths: list = _key([], "wavelengths to sweep (m)", kind=float)
     method: str = _key("pedal", "wavemaker of the sweep runs: pedal, paddle or both", choices=("pedal", "paddle", "both"))
-    steepness: float = _key(0.05, "wave steepness H/λ of every sweep run")
+    steepness: float = _key(0.0075, "wave steepness H/λ of every sweep run (the default, ka = 0.024, keeps the "
+                            "motions in the linear range that the RAO references assume)")
+    run_periods: float = _key(24.0, "pedal points: simulated duration (wave periods); a lightly damped pitch "
+                              "resonance is still ringing after 12 (paddle points: set by the re-reflection time)")
+    fit_periods: float = _key(12.0, "pedal points: the RAO is fitted over the last fit_periods periods")
     calibrate: bool = _key(False, "pedal points: run the body-free tank twice, the second time with the wave "
                                   "amplitude scaled by target / measured at the body, so the incident wave meets "
                                   "its target (a wavemaker calibrated on its own measured wave)")
@@ -247,6 +253,16 @@ class Config:
     def with_values(self, values: dict) -> "Config":
         """A copy with ``{"section.key": value}`` overrides applied and re-validated."""
         return apply_overrides(self, [f"{k}={_toml_value(v)}" for k, v in values.items()])
+
+    @property
+    def start(self) -> str:
+        """The start the scene uses: ``wave.start``, with auto resolved (steady in a pedal tank, rest in a
+        paddle tank); still water (amplitude 0, no prescribed pedal orbit) starts at rest."""
+        if self.wave.amplitude == 0.0 and self.wave.pedal_diameter == 0.0:
+            return "rest"
+        if self.wave.start == "auto":
+            return "steady" if self.tank.kind == "pedal" else "rest"
+        return self.wave.start
 
     @property
     def wave_number(self) -> float:
@@ -386,7 +402,9 @@ def load_config(source: str | Path | None = None, overrides=(), text: str | None
 
     ``source`` None and ``text`` None give the defaults. ``sweep_base``: the file is the base of an RAO
     sweep, validated with :func:`validate`'s ``sweep_base`` (the keys every point sets are checked on each
-    point instead). Raises ConfigError for a missing file, invalid TOML, unknown keys or bad values.
+    point instead). A relative ``body.mesh`` in a file is taken relative to the file's folder (one given by
+    ``--set`` stays relative to the working directory). Raises ConfigError for a missing file, invalid TOML,
+    unknown keys or bad values.
     """
     if text is None and source is not None:
         path = Path(source)
@@ -397,6 +415,10 @@ def load_config(source: str | Path | None = None, overrides=(), text: str | None
         except (OSError, UnicodeDecodeError) as exc:
             raise ConfigError(f"config file {str(path)!r}: cannot be read ({exc})") from None
     data = parse_toml(text) if text else {}
+    mesh = data.get("body", {}).get("mesh") if isinstance(data.get("body"), dict) else None
+    if source is not None and isinstance(mesh, str) and mesh and not Path(mesh).is_absolute():
+        # a scene file names its hull relative to itself, so that it runs from any working directory
+        data["body"]["mesh"] = (Path(source).parent / mesh).as_posix()
     # Overrides apply to the file before validation so that a --set can repair a file's inconsistency.
     config = config_from_dict(data, validate_result=False)
     return validate(apply_overrides(config, overrides, validate_result=False), sweep_base=sweep_base)
@@ -510,10 +532,10 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
           f"column at x = {out.profile_x:g} m is outside the tank [0, {tank.length:g}]")
     _need(sweep_base or out.probes_x != () or out.profile_x >= 0 or tank.kind != "pedal", "output.probes_x",
           "at least one probe is needed to measure the wave")
-    _need(sweep_base or wave.start == "rest" or tank.kind == "pedal", "wave.start",
+    _need(sweep_base or wave.start != "steady" or tank.kind == "pedal", "wave.start",
           f"'steady' is only defined for the pedal tank, not tank.kind = {tank.kind!r}")
     # A steady pedal start has no ramp (the bottom starts on its orbit), so any window is after it.
-    ramp_end = 0.0 if (tank.kind == "pedal" and wave.start == "steady") else wave.ramp_periods
+    ramp_end = 0.0 if config.start == "steady" else wave.ramp_periods
     _need(sweep_base or run.periods - out.fit_periods >= ramp_end - 1e-9, "output.fit_periods",
           f"the fit window (last {out.fit_periods:g} periods) must start after the ramp "
           f"({wave.ramp_periods:g} periods) within run.periods = {run.periods:g}")
@@ -547,6 +569,9 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
     _need(not (sweep.periods and sweep.wavelengths), "sweep.periods", "give sweep.periods or sweep.wavelengths, not both")
     _need(sweep.steepness <= BREAKING_STEEPNESS, "sweep.steepness",
           f"must be <= the deep-water breaking steepness {BREAKING_STEEPNESS}, got {sweep.steepness:g}")
+    _need(sweep.run_periods > 0, "sweep.run_periods", f"must be > 0, got {sweep.run_periods:g}")
+    _need(0 < sweep.fit_periods <= sweep.run_periods, "sweep.fit_periods",
+          f"must be > 0 and <= sweep.run_periods = {sweep.run_periods:g}, got {sweep.fit_periods:g}")
     return config
 
 

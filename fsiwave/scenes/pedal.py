@@ -90,7 +90,7 @@ def build(config: Config) -> Scene:
     omega_guess = drive_frequency(config) or float(dispersion_omega(k, h))
     u_max = 2.0 * wave.amplitude * omega_guess
     # A steady start puts crests and troughs in the initial column that the solver's Mach check measures.
-    column = h + (2.0 * wave.amplitude + dx if wave.start == "steady" else 0.0)
+    column = h + (2.0 * wave.amplitude + dx if config.start == "steady" else 0.0)
     c0 = sph.c0 if sph.c0 > 0 else sound_speed(column, u_max, GRAVITY)
     nu = sph_effective_viscosity(sph.alpha, sph.h_factor * dx, c0, dim) + sph.nu
     still = wave.amplitude == 0 and wave.pedal_diameter == 0
@@ -141,7 +141,7 @@ def build(config: Config) -> Scene:
     bottom_indices = np.flatnonzero(particles.kind == MOVING)
 
     plate = wave.wavelength / wave.segments if wave.bottom == "segments" else 0.0
-    steady = wave.start == "steady" and not still
+    steady = config.start == "steady"
     motion = PedalBottom(indices=bottom_indices, reference_pos=particles.pos[bottom_indices].copy(),
                          x_b=x_b, y_b=y_b, k=float(design.k), omega=omega,
                          ramp=Ramp(0.0 if steady else wave.ramp_periods * period), plate_length=plate,
@@ -181,7 +181,7 @@ def build(config: Config) -> Scene:
         "orbit_x_b_abs": abs(x_b), "orbit_y_b_abs": abs(y_b), "orbit_x_b_phase": math.atan2(x_b.imag, x_b.real),
         "orbit_y_b_phase": math.atan2(y_b.imag, y_b.real), "theory_eta_phase": float(np.angle(design.response.eta)),
         "pedal_diameter": 2 * orbit, "wall_layers": layers, "design_mode": wave.mode,
-        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n), "start": wave.start, **settle_info,
+        "n_fluid": int(fluid.n), "n_bottom": int(bottom.n), "start": config.start, **settle_info,
     }
     return Scene(config=config, particles=particles, params=params, driven=(motion,), omega=omega, period=period,
                  t_end=config.run.periods * period, probes_x=probes_x, target_amplitude=target_amplitude,

@@ -89,13 +89,13 @@ class SPHParams:
 
     dim: int = 2
     dx: float = 0.01
-    h_factor: float = 1.3
+    h_factor: float = 2.0
     kernel: str = "wendland"
     rho0: float = WATER_DENSITY
     c0: float = 20.0
     eos: str = "tait"
     gamma: float = TAIT_GAMMA
-    alpha: float = 0.01
+    alpha: float = 0.002
     nu: float = 0.0
     delta: float = 0.1
     gravity: tuple = (0.0, -GRAVITY)

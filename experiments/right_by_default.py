@@ -1,0 +1,245 @@
+"""Acceptance at the defaults: each scene names its tank, wave, spacing and body, and nothing else.
+
+Cases (each at two or three spacings, so that every figure comes with its trend):
+
+- ``still``: a 2D pedal tank (h = 0.2 m, L = 1 m) in still water for 20 s: the largest fluid speed after
+  the first second against √(g dx) (target < 1 %) and the mean level's drift against dx (target < 0.05).
+- ``box``: the 0.3 m box barge (draft 0.08 m, G 0.05 m above the keel, heave and pitch free) released
+  level in the same still tank for 20 s: its heave against its draft (target < 1 %) and its pitch (target
+  < 0.2°) after the first second.
+- ``pedal``: the pedal tank (λ = 1 m) at h/λ = 0.1 and 0.15 with ten particles per wave height at the
+  finest spacing: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
+- ``piston``: a piston tank at kh = 1.5 (λ = 1 m, H/λ = 0.05, damping beach one wavelength long): the
+  incident wave at 1-2 λ from the paddle, separated from the reflected one over eight probes, against
+  Biésel (target 3 %).
+
+- ``rao``: the rounded-bilge box's pedal RAO point at λ/L = 3.5 (near its heave peak) against bem2d, at
+  dx = 20 and 14 mm (``--finest`` adds 10 mm).
+
+Usage: ``python experiments/right_by_default.py CASE [CASE ...] [--smoke]`` (CASE: still, box, pedal,
+piston, rao); ``--smoke`` runs each case at one coarse spacing for a few periods (a check that the script
+works, not a result). Writes ``experiments/results/right_by_default/<case>.json`` (``<case>_smoke.json``),
+one entry per spacing, each with its provenance (version, commit, machine, the resolved configuration).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from fsiwave.analysis.reflection import separate_amplitudes
+from fsiwave.constants import GRAVITY
+from fsiwave.io.provenance import provenance
+from fsiwave.scenes import build_scene, load_config
+from fsiwave.scenes.config import dump_toml
+from fsiwave.simulation import Simulation
+from fsiwave.theory import dispersion_k
+
+HERE = Path(__file__).resolve().parent
+OUT = HERE / "results" / "right_by_default"
+BOX = HERE / "hulls_rao" / "box_030.stl"
+
+
+def _run(text: str):
+    """Build and run the scene of TOML ``text``; return (scene, result, simulation, wall s)."""
+    scene = build_scene(load_config(text=text))
+    sim = Simulation(scene, write=False, progress=False)
+    start = time.perf_counter()
+    result = sim.run()
+    return scene, result, sim, time.perf_counter() - start
+
+
+def _cost(scene, result, wall) -> dict:
+    import numba
+
+    return {"particles": int(result.particles), "steps": int(result.steps), "wall_s": round(wall, 1),
+            "threads": numba.get_num_threads(),
+            "particle_steps_per_s": round(result.particles * result.steps / wall), "summary": scene.summary(),
+            "settle": {k: v for k, v in scene.info.items() if k.startswith("settle")}}
+
+
+def _still_tank(dx: float, seconds: float, body: str = "") -> str:
+    periods = seconds / (2 * math.pi / math.sqrt(GRAVITY * 2 * math.pi))
+    return f"""
+[tank]
+depth = 0.2
+length = 1.0
+[wave]
+wavelength = 1.0
+amplitude = 0.0
+[sph]
+dx = {dx}
+[run]
+periods = {periods:.6g}
+[output]
+probes_x = [0.25]
+fit_periods = 1.0
+{body}"""
+
+
+def still(smoke: bool) -> list:
+    rows = []
+    for dx in ((0.05,) if smoke else (0.02, 0.01)):
+        scene, result, _, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0))
+        t, diag = result.time, result.diagnostics
+        late = t > 1.0
+        level = diag["mean_level"]
+        rows.append({"dx": dx, "max_speed_over_sqrt_g_dx": float(np.max(diag["max_speed"][late]) / math.sqrt(GRAVITY * dx)),
+                     "level_drift_over_dx": float(np.max(np.abs(level - level[0])) / dx),
+                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+    return rows
+
+
+def box(smoke: bool) -> list:
+    rows = []
+    body = f"""[body]
+mesh = "{BOX.as_posix()}"
+draft = 0.08
+cog = [0.0, 0.05]
+x = 0.5
+"""
+    for dx in ((0.04,) if smoke else (0.02, 0.01)):
+        scene, result, sim, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0, body))
+        rec = sim.solver.driven[-1].recorder.arrays()
+        t, motion = rec["time"], rec["motion"]
+        late = t > 1.0
+        rows.append({"dx": dx, "draft_over_dx": 0.08 / dx,
+                     "heave_over_draft": float(np.max(np.abs(motion[late, 1] - motion[0, 1])) / 0.08),
+                     "pitch_deg": float(np.degrees(np.max(np.abs(motion[late, 4])))),
+                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+    return rows
+
+
+def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
+    return f"""
+[tank]
+depth = {depth}
+length = 1.0
+[wave]
+wavelength = 1.0
+amplitude = {amplitude}
+[sph]
+dx = {dx:.8g}
+[run]
+periods = {periods}
+[output]
+probes_x = [0.125, 0.375, 0.625, 0.875]
+fit_periods = {fit}
+"""
+
+
+def pedal(smoke: bool) -> list:
+    rows = []
+    amplitude = 0.021  # 2a/λ = 0.042: ten particles per wave height at 24 and 36 particles over the depth
+    for ratio, finest in ((0.1, 24), (0.15, 36)):
+        resolutions = (finest // 3,) if smoke else (finest // 2, round(finest / math.sqrt(2)), finest)
+        for n in resolutions:
+            dx = ratio / n
+            scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if smoke else 8, 1 if smoke else 6))
+            errors = result.amplitude / result.theory_amplitude - 1
+            rows.append({"h_over_lambda": ratio, "h_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
+                         "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
+                         "mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
+                         "worst_probe_error": float(errors[np.argmax(np.abs(errors))]),
+                         "probe_spread": float(result.probe_spread), **_cost(scene, result, wall),
+                         "provenance": provenance(dump_toml(scene.config))})
+    return rows
+
+
+def piston(smoke: bool) -> list:
+    rows = []
+    wavelength, steepness = 1.0, 0.05
+    depth_cells = {0.02: 12, 0.01: 24, 0.007: 34}  # h = 0.24 m (kh = 1.51), a whole number of spacings
+    for dx in ((0.02,) if smoke else (0.01, 0.007)):
+        depth = depth_cells[dx] * dx
+        probes = [round(wavelength * (1.0 + i / 8), 4) for i in range(9)]
+        text = f"""
+[tank]
+kind = "paddle"
+depth = {depth:.6g}
+length = 3.5
+[wave]
+wavelength = {wavelength}
+amplitude = {0.5 * steepness * wavelength}
+[paddle]
+type = "piston"
+[sph]
+dx = {dx}
+[run]
+periods = {4 if smoke else 11}
+[output]
+probes_x = {probes}
+fit_periods = {1 if smoke else 3}
+"""
+        scene, result, _, wall = _run(text)
+        omega = result.omega
+        k = float(dispersion_k(omega, depth, GRAVITY))
+        complex_amplitude = result.amplitude * np.exp(1j * result.phase)
+        split = separate_amplitudes(np.asarray(probes), complex_amplitude, k)
+        rows.append({"dx": dx, "kh": k * depth, "H_over_dx": steepness * wavelength / dx,
+                     "biesel_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
+                     "incident_mm": 1e3 * abs(split.incident), "reflected_mm": 1e3 * abs(split.reflected),
+                     "incident_error": float(abs(split.incident) / result.theory_amplitude - 1),
+                     "probe_mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
+                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+    return rows
+
+
+def rao(smoke: bool) -> list:
+    """The rounded-bilge box (experiments/rao_rounded_box.toml) at λ = 1.05 m (λ/L = 3.5, by its heave peak),
+    pedal point at the default RAO protocol, against bem2d's periodic-tank reference at the point's ω."""
+    from fsiwave.rao import load_study, run_study
+
+    rows = []
+    for dx in ((0.03,) if smoke else (0.02, 0.014, 0.01)):
+        if "--finest" not in sys.argv and dx == 0.01:
+            continue
+        base = load_study(HERE / "rao_rounded_box.toml",
+                          overrides=[f"sph.dx={dx}", "sweep.wavelengths=[1.05]"]
+                          + (["sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+        start = time.perf_counter()
+        study = run_study(base, OUT / f"rao_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}", method="pedal",
+                          progress=False)
+        wall = time.perf_counter() - start
+        row = study.rows[0]
+        ref = min(study.reference, key=lambda r: abs(r.omega - row["omega"]))
+        rows.append({"dx": dx, "wavelength": row["wavelength"], "omega": row["omega"],
+                     "heave": row["heave_amplitude"], "heave_bem2d": ref.heave_amplitude,
+                     "heave_error": row["heave_amplitude"] / ref.heave_amplitude - 1,
+                     "heave_phase_diff_deg": (row["heave_phase"] - ref.heave_phase + 180) % 360 - 180,
+                     "pitch": row["pitch_amplitude"], "pitch_bem2d": ref.pitch_amplitude,
+                     "pitch_error": row["pitch_amplitude"] / ref.pitch_amplitude - 1,
+                     "incident_body_run_ratio": row.get("incident_body_run_ratio"),
+                     "steps": int(row["steps"]), "particles": int(row["particles"]), "wall_s": round(wall, 1),
+                     "provenance": provenance(dump_toml(base))})
+    return rows
+
+
+CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao}
+
+
+def main(argv) -> int:
+    smoke = "--smoke" in argv
+    names = [a for a in argv if not a.startswith("--")]
+    unknown = [n for n in names if n not in CASES]
+    if not names or unknown:
+        print(f"usage: right_by_default.py CASE [CASE ...] [--smoke]; CASE in {', '.join(CASES)}"
+              + (f" (unknown: {', '.join(unknown)})" if unknown else ""), file=sys.stderr)
+        return 2
+    OUT.mkdir(parents=True, exist_ok=True)
+    for name in names:
+        rows = CASES[name](smoke)
+        path = OUT / f"{name}{'_smoke' if smoke else ''}.json"
+        path.write_text(json.dumps(rows, indent=1))
+        for row in rows:
+            print(name, {k: v for k, v in row.items() if k not in ("provenance", "summary", "settle")}, flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
