@@ -45,7 +45,7 @@ import time
 import numpy as np
 
 from fsiwave.bodies.hullforms import box_mesh
-from fsiwave.rao import RELAXED_MIN_WAVELENGTHS, point_config, run_rao_point
+from fsiwave.rao import RELAXED_MIN_WAVELENGTHS, hull_length, point_config, run_rao_point
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.body import scene_body
 from fsiwave.sweep import SweepPoint
@@ -230,7 +230,7 @@ def main():
     text = scene_text(args.dx, args.width, args.periods, args.threads, args.alpha, args.slip)
     base = load_config(text=text)
     for ratio in args.ratios:  # every point's scene is checked before any runs
-        point_config(base, SweepPoint("pedal", 0, wavelength=ratio * LENGTH), RELAXED_MIN_WAVELENGTHS)
+        point_config(base, SweepPoint("pedal", 0, wavelength=ratio * LENGTH), RELAXED_MIN_WAVELENGTHS, hull_length(base))
     rows = []
     for ratio in args.ratios:
         path = RESULTS / "rao_box_3d" / f"{variant(args)}_L{ratio:g}.json"

@@ -40,7 +40,7 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
     """Run the body-free tank of the rounded box's pedal RAO point at ``wavelength`` (m); returns its records:
     time (s), eta (n_t, n_probes) (m), probes (m), omega (rad/s), target amplitude (m), body_x, zone_half_width,
     tank_length, half_body (m), particles, steps."""
-    from fsiwave.rao import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, hull_on_cell_faces, point_config,
+    from fsiwave.rao import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, hull_length, hull_on_cell_faces, point_config,
                                       relaxation_half_width)
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import add_pedal_relaxation, hull_half_length, scene_body, start_with_pedal_wave
@@ -55,7 +55,8 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
                 "sph.alpha=0.002", "tank.length=4.0", "sweep.steepness=0.00375", f"sweep.run_periods={periods}",
                 f"sweep.fit_periods={periods / 2:g}", f"sweep.wavelengths=[{wavelength}]", f"sph.dx={dx}"]
     base = load_config(text=(HERE / "rao_box.toml").read_text(), overrides=settings, sweep_base=True)
-    config, fig = point_config(base, SweepPoint("pedal", 0, wavelength=wavelength), RELAXED_MIN_WAVELENGTHS)
+    config, fig = point_config(base, SweepPoint("pedal", 0, wavelength=wavelength), RELAXED_MIN_WAVELENGTHS,
+                               hull_length(base))  # as run_rao_point sizes it
     length, lam = config.tank.length, fig["wavelength"]
     half_body = hull_half_length(scene_body(build_scene(config)))
     x_b = hull_on_cell_faces(fig["body_x"], half_body, dx)  # where run_rao_point puts it

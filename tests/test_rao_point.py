@@ -359,6 +359,27 @@ def test_pedal_points_with_a_relaxation_zone_hold_at_least_three_wavelengths():
     assert long_tank.tank.length == pytest.approx(5 * 1.8)  # tank.length still sets the minimum above that
 
 
+def test_a_pedal_point_leaves_its_relaxation_zone_at_least_1_8_wavelengths_wide():
+    """The tank holds the fewest wavelengths whose zone (tank less hull and half a wavelength of free water
+    at each end) is RELAXATION_MIN_WIDTH = 1.8 λ wide: for the 0.3 m hull 4 wavelengths at λ = 1.05 and
+    1.2 m (three would leave 1.71 and 1.75 λ), three at 1.5 m (1.8 λ exactly)."""
+    from fsiwave.rao import RELAXATION_MIN_WIDTH, RELAXED_MIN_WAVELENGTHS, hull_length, point_config
+    from fsiwave.rao.point import relaxation_half_width
+    from fsiwave.sweep import SweepPoint
+
+    base = load_config(text=REDUCED)
+    body = hull_length(base)
+    assert body == pytest.approx(0.3)
+    for wavelength, expected in ((1.05, 4), (1.2, 4), (1.5, 3), (0.6, 4)):
+        config, fig = point_config(base, SweepPoint("pedal", 0, wavelength=wavelength), RELAXED_MIN_WAVELENGTHS, body)
+        lam = fig["wavelength"]
+        assert config.tank.length == pytest.approx(expected * lam, abs=0.5 * base.sph.dx)
+        width = 2 * relaxation_half_width(config.tank.length, 0.5 * body, lam)
+        assert width >= RELAXATION_MIN_WIDTH * lam - 1e-6  # the STL holds float32 vertices
+        if expected > RELAXED_MIN_WAVELENGTHS:  # one wavelength fewer would be too narrow
+            assert width - lam < RELAXATION_MIN_WIDTH * lam
+
+
 def test_sweep_base_needs_no_wave_of_its_own_but_its_other_keys_are_checked(tmp_path, monkeypatch, capsys):
     """Every sweep point sets its own tank length, wavelength, body position and probes, so a sweep file
     whose wave does not fit its tank (1.7 m in 1.8 m), with a probe and the body beyond the tank's end, runs;

@@ -6,13 +6,14 @@
 - :mod:`fsiwave.rao.study`: the whole sweep of a ``[sweep]`` section, resumable, in parallel.
 """
 
-from fsiwave.rao.point import (RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, analyse_point, hull_on_cell_faces,
-                               point_config, point_probes, relaxation_half_width, run_rao_point,
-                               warn_if_narrow_zone)
+from fsiwave.rao.point import (RELAXATION_MIN_WIDTH, RELAXATION_RATE, RELAXED_MIN_WAVELENGTHS, analyse_point,
+                               hull_length, hull_on_cell_faces, point_config, point_probes, relaxation_half_width,
+                               relaxed_wavelengths, run_rao_point, warn_if_narrow_zone)
 from fsiwave.rao.reference import reference_points
 from fsiwave.rao.results import write_outputs
 from fsiwave.rao.study import StudyResult, load_study, run_study
 
-__all__ = ["RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS", "analyse_point", "hull_on_cell_faces", "point_config",
+__all__ = ["RELAXATION_MIN_WIDTH", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS", "analyse_point", "hull_length",
+           "hull_on_cell_faces", "point_config", "relaxed_wavelengths",
            "point_probes", "relaxation_half_width", "run_rao_point", "warn_if_narrow_zone", "reference_points",
            "write_outputs", "StudyResult", "load_study", "run_study"]

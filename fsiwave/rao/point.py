@@ -36,7 +36,8 @@ import numpy as np
 from fsiwave.constants import GRAVITY
 
 __all__ = ["run_rao_point", "analyse_point", "point_config", "point_probes", "hull_on_cell_faces",
-           "relaxation_half_width", "warn_if_narrow_zone", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS"]
+           "relaxation_half_width", "warn_if_narrow_zone", "relaxed_wavelengths", "hull_length", "RELAXATION_RATE",
+           "RELAXED_MIN_WAVELENGTHS", "RELAXATION_MIN_WIDTH"]
 
 RELAXATION_RATE = 3.0
 """Relaxation rate at the centre of the pedal tank's relaxation zone, in units of ω (1/s per rad/s)."""
@@ -47,11 +48,33 @@ wavelength around it, is then at least a wavelength wide for hulls up to λ long
 18 % low, one of 1.8–2.75 λ gets it within 5 %."""
 
 
-def point_config(base, point, min_wavelengths: int = 1):
+RELAXATION_MIN_WIDTH = 1.8
+"""Narrowest relaxation zone of a pedal RAO tank, in wavelengths. Measured on the 0.3 m box (docs/rao.md): the
+heave exciting force is 18 % low with a zone 0.75 λ wide and within 5 % with one 1.8-2.75 λ wide."""
+
+
+def relaxed_wavelengths(wavelength: float, body_length: float, gap: float) -> int:
+    """Fewest whole wavelengths of a pedal RAO tank whose relaxation zone (the tank less the hull, of
+    ``body_length`` m, and ``gap`` wavelengths of free water at each of its ends) is RELAXATION_MIN_WIDTH
+    wavelengths (``wavelength`` m) wide; at least RELAXED_MIN_WAVELENGTHS."""
+    return max(RELAXED_MIN_WAVELENGTHS,
+               math.ceil(RELAXATION_MIN_WIDTH + 2.0 * gap + body_length / wavelength - 1e-6))
+
+
+def hull_length(base) -> float:
+    """Length (m) along x of the hull mesh of ``base`` (a Config with a body)."""
+    from fsiwave.bodies.mesh import load_mesh
+
+    return float(np.ptp(load_mesh(base.body.mesh, argument="body.mesh").vertices[:, 0]))
+
+
+def point_config(base, point, min_wavelengths: int = 1, body_length: float | None = None):
     """The tank config of one sweep ``point`` built on ``base`` (a validated Config with a body) and a
     dict of its figures: omega (rad/s), k (rad/m), wavelength (m), body_x (m), window (t_start, t_end) s,
     probes (x of the incident probe and of the separation probes, m). A pedal tank holds the fewest whole
-    wavelengths reaching ``tank.length``, and at least ``min_wavelengths``. Raises ConfigError naming a key."""
+    wavelengths reaching ``tank.length``, and at least ``min_wavelengths``; with ``body_length`` (m, the
+    hull's), at least those that leave a relaxation zone RELAXATION_MIN_WIDTH wavelengths wide
+    (:func:`relaxed_wavelengths`). Raises ConfigError naming a key."""
     from fsiwave.scenes.config import ConfigError
     from fsiwave.theory import dispersion_k, dispersion_omega, group_speed
 
@@ -61,6 +84,8 @@ def point_config(base, point, min_wavelengths: int = 1):
         lam0 = point.wavelength if point.wavelength is not None else \
             2 * math.pi / float(dispersion_k(2 * math.pi / point.period, math.inf))
         m = max(1, min_wavelengths, math.ceil(tank.length / lam0 - 1e-9))
+        if body_length is not None:
+            m = max(m, relaxed_wavelengths(lam0, body_length, sweep.relaxation_gap))
         n_cells = max(4 * m, round(m * lam0 / dx))
         length = n_cells * dx
         lam = length / m
@@ -179,7 +204,7 @@ def run_rao_point(point, base, relaxation: bool = True, records_dir=None, free_w
     from fsiwave.simulation import Simulation
     from fsiwave.theory import dispersion_k
 
-    config, fig = point_config(base, point, RELAXED_MIN_WAVELENGTHS if relaxation else 1)
+    config, fig = point_config(base, point, *((RELAXED_MIN_WAVELENGTHS, hull_length(base)) if relaxation else (1,)))
     omega, k, x_b = fig["omega"], fig["k"], fig["body_x"]
     h, length = config.tank.depth, config.tank.length
     t0, t1 = fig["window"]

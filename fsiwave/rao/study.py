@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsiwave.rao.point import RELAXED_MIN_WAVELENGTHS, point_config, run_rao_point
+from fsiwave.rao.point import RELAXED_MIN_WAVELENGTHS, hull_length, point_config, run_rao_point
 from fsiwave.rao.reference import reference_points
 from fsiwave.rao.results import write_outputs
 
@@ -49,13 +49,13 @@ def load_study(path, overrides=()):
     return base
 
 
-def _reference_inputs(base, first_point, min_wavelengths):
+def _reference_inputs(base, first_point, sizing):
     """The body's inputs to the linear reference, moved so that G sits at x = 0 (z = 0 in 3D): the
     reference's phases then refer to the body centre wherever it floats; and the hull's length (m)."""
     from fsiwave.scenes import build_scene
     from fsiwave.scenes.body import body_reference_inputs
 
-    config = point_config(base, first_point, min_wavelengths)[0].with_values({"sph.settle": False})  # geometry only
+    config = point_config(base, first_point, *sizing)[0].with_values({"sph.settle": False})  # geometry only
     inputs = body_reference_inputs(build_scene(config))
     three_d = base.tank.dim == 3
     shift = np.array([float(inputs["cog"][0]), 0.0] + ([float(inputs["cog"][2])] if three_d else []))
@@ -81,10 +81,10 @@ def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, rela
     points = sweep_points(base, method)
     if workers < 1:
         raise ValueError(f"--workers: must be >= 1, got {workers}")
-    min_wavelengths = RELAXED_MIN_WAVELENGTHS if relaxation else 1
+    sizing = (RELAXED_MIN_WAVELENGTHS, hull_length(base)) if relaxation else (1,)
     for p in points:
-        point_config(base, p, min_wavelengths)
-    inputs, body_length = _reference_inputs(base, points[0], min_wavelengths)
+        point_config(base, p, *sizing)
+    inputs, body_length = _reference_inputs(base, points[0], sizing)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     results = run_sweep(points, run_rao_point, out_dir, runner_args=(base, relaxation, out_dir / "records"),
