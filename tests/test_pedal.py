@@ -135,24 +135,26 @@ def test_reduced_pedal_tank_matches_linear_theory():
     Forcing at ω̄ = 2 (ω = 2√(gk)), far above the free-wave frequency ω₀ = √(gk tanh kh): the linear response
     η/y_b = 1 / (cosh kh (1 − ω₀²/ω²)) is then only weakly sensitive to how well the coarse SPH tank
     reproduces the free-wave dispersion (δη/η ≈ 2 δω₀/ω₀ · (ω₀²/ω²)/(1 − ω₀²/ω²) ≈ 0.33 δω₀/ω₀), while at
-    ω̄ = 1 (the deep-water design) the same dispersion error is amplified 2.5 times (docs/tank.md). The
-    free wave of this scheme (h_sml = 1.3 dx) runs 8 % fast at this resolution (experiments/sph_dispersion.py),
-    worth 0.33 × 8 % ≈ 3 %, and the under-resolved bottom layer passes on little of the viscous theory's
-    Stokes-layer effect (docs/tank.md, "Bed coupling"). Measured on the default fixed bed lattice: −3.7 %,
-    probe spread 5.7 % (on the material lattice +4.2 %, 2.5 %); the 8 % tolerance is about twice that. The
-    volume and mean level are conservation checks independent of the wave.
+    ω̄ = 1 (the deep-water design) the same dispersion error is amplified 2.5 times (docs/tank.md). At
+    h_sml = 1.3 dx the free wave runs 8 % fast at this resolution (experiments/sph_dispersion.py), worth
+    0.33 × 8 % ≈ 3 %, and the under-resolved bottom layer passes on little of the viscous theory's
+    Stokes-layer effect (docs/tank.md, "Bed coupling"). Measured at the defaults: −2.3 %, probe spread 0.5 %;
+    the 5 % and 2 % tolerances hold that with room for the coarse tank's noise, and the spread's excludes
+    the former default (h = 1.3 dx, α = 0.01, lattice start: −3.7 %, spread 5.7 %). The volume and mean
+    level are conservation checks independent of the wave.
     """
     from fsiwave.simulation import Simulation
 
     config = load_config(overrides=[
         "tank.depth=0.1", "tank.length=1.0", "wave.wavelength=1.0", "wave.amplitude=0.01", "wave.omega_bar=2.0",
-        "wave.start=steady", "run.periods=4", "output.fit_periods=3", "sph.dx=0.02",
+        "run.periods=4", "output.fit_periods=3", "sph.dx=0.02",
         "output.probes_x=[0.125, 0.375, 0.625, 0.875]"])
     scene = build_scene(config)
     result = Simulation(scene, write=False, progress=False).run()
+    assert scene.info["start"] == "steady"  # the default start of a pedal tank
     assert result.theory_amplitude == pytest.approx(0.01, rel=1e-9)
-    assert result.mean_amplitude == pytest.approx(result.theory_amplitude, rel=0.08)
-    assert result.probe_spread < 0.10
+    assert result.mean_amplitude == pytest.approx(result.theory_amplitude, rel=0.05)
+    assert result.probe_spread < 0.02
     volume = result.diagnostics["volume"]
     assert np.max(np.abs(volume / volume[0] - 1)) < 1e-3  # weakly compressible: ρ varies by ~(u/c0)² and g h/c0²
     level = result.diagnostics["mean_level"]

@@ -188,9 +188,10 @@ fit_periods = 3
 def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
     """Coarse 2D box (length 12 dx, draft 3.2 dx) in a periodic pedal tank one wavelength long
     (λ/L_body = 6, ka = 0.047), no relaxation zone, so the reference is bem2d's periodic tank of the
-    same length with the deep-water incident wave. Tolerance 20 % on |heave|/a and 20° on its phase:
-    at 3 particles over the draft the wetted depth and the hull's effective beam are uncertain by about
-    dx/2 (6 % of the draft, 4 % of the beam per side), and the fit window is only 3 periods."""
+    same length with the deep-water incident wave. Measured at the defaults: |heave|/a 1.111 against 1.108
+    (+0.2 %), phase 4.8° off. Tolerance 5 % and 10°: at 3 particles over the draft the wetted depth and the
+    hull's effective beam are uncertain by about dx/2, and the fit window is only 3 periods; a hull riding
+    the surface (|heave|/a = 1, -9.7 % here) falls outside it, as the former default's 20 % did not."""
     from fsiwave.rao import run_rao_point
     from fsiwave.sweep import SweepPoint
     from fsiwave.theory.bem2d import section_rao
@@ -207,8 +208,9 @@ def test_reduced_pedal_rao_point_against_the_periodic_linear_reference():
         ref = section_rao(poly, row["omega"], 0.2, mass, (0.0, -0.03), inertia, dofs=("heave", "pitch"),
                           incident="deep", tank_length=row["tank_length"])
     heave = complex(ref.rao[1])
-    assert row["heave_amplitude"] == pytest.approx(abs(heave), rel=0.20)
-    assert abs((row["heave_phase"] - math.degrees(np.angle(heave)) + 180) % 360 - 180) < 20
+    assert row["heave_amplitude"] == pytest.approx(abs(heave), rel=0.05)
+    assert abs((row["heave_phase"] - math.degrees(np.angle(heave)) + 180) % 360 - 180) < 10
+    assert 1.0 != pytest.approx(abs(heave), rel=0.05)  # the wrong answer the tolerance excludes
     assert 0 < row["incident_amplitude"] < 0.1 and math.isfinite(row["returned_fraction"])
 
 

@@ -59,7 +59,7 @@ class Scene:
         c = self.config
         line = (f"{c.tank.kind} tank {c.tank.dim}D, L = {c.tank.length:g} m, h = {c.tank.depth:g} m, "
                 f"λ = {c.wave.wavelength:g} m, T = {self.period:.4g} s, dx = {c.sph.dx:g} m, "
-                f"h_sml = {c.sph.h_factor:g} dx, {self.particles.n} particles ({self.n_fluid} fluid), "
+                f"h_sml = {c.sph.h_factor:g} dx, α = {c.sph.alpha:g}, {self.particles.n} particles ({self.n_fluid} fluid), "
                 f"start {c.start}" + (" (auto)" if c.wave.start == "auto" and c.start != "rest" else ""))
         if "settle_time" in self.info:
             how = "loaded from the cache" if self.info.get("settle_cached") else \

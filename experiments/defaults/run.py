@@ -1,4 +1,4 @@
-"""Acceptance at the defaults: each scene names its tank, wave, spacing and body, and nothing else.
+"""The defaults, validated: each scene names its tank, wave, spacing and body, and nothing else.
 
 Cases (each at two or three spacings, so that every figure comes with its trend):
 
@@ -12,14 +12,18 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
 - ``piston``: a piston tank at kh = 1.5 (λ = 1 m, H/λ = 0.05, damping beach one wavelength long): the
   incident wave at 1-2 λ from the paddle, separated from the reflected one over eight probes, against
   Biésel (target 3 %).
-
 - ``rao``: the rounded-bilge box's pedal RAO point at λ/L = 3.5 (near its heave peak) against bem2d, at
   dx = 20 and 14 mm (``--finest`` adds 10 mm).
+- ``third``: a hull the scheme was not tuned on (``rao_third_hull.toml``: a barge of beam / draft 6, its
+  centre of gravity at the waterline, surge free on no spring), pedal RAO points at three wavelengths
+  across its heave peak, against bem2d.
 
-Usage: ``python experiments/right_by_default.py CASE [CASE ...] [--smoke]`` (CASE: still, box, pedal,
-piston, rao); ``--smoke`` runs each case at one coarse spacing for a few periods (a check that the script
-works, not a result). Writes ``experiments/results/right_by_default/<case>.json`` (``<case>_smoke.json``),
-one entry per spacing, each with its provenance (version, commit, machine, the resolved configuration).
+Usage: ``python experiments/defaults/run.py CASE [CASE ...] [--smoke] [--out DIR]`` (CASE: still, box,
+pedal, piston, rao, third, or all); ``--smoke`` runs each case at one coarse spacing for a few periods (a
+check that the study runs, not a result). Writes ``DIR/<case>.json`` (default: ``results/`` beside this
+file; ``<case>_smoke.json`` in smoke mode), one entry per spacing or point, each with its provenance
+(version, commit, machine, the resolved configuration); the RAO cases' sweep folders go under
+``DIR/raw/`` (not committed).
 """
 
 from __future__ import annotations
@@ -41,8 +45,7 @@ from fsiwave.simulation import Simulation
 from fsiwave.theory import dispersion_k
 
 HERE = Path(__file__).resolve().parent
-OUT = HERE / "results" / "right_by_default"
-BOX = HERE / "hulls_rao" / "box_030.stl"
+BOX = HERE.parent / "hulls_rao" / "box_030.stl"
 
 
 def _run(text: str):
@@ -82,7 +85,7 @@ fit_periods = 1.0
 {body}"""
 
 
-def still(smoke: bool) -> list:
+def still(smoke: bool, out: Path) -> list:
     rows = []
     for dx in ((0.05,) if smoke else (0.02, 0.01)):
         scene, result, _, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0))
@@ -95,7 +98,7 @@ def still(smoke: bool) -> list:
     return rows
 
 
-def box(smoke: bool) -> list:
+def box(smoke: bool, out: Path) -> list:
     rows = []
     body = f"""[body]
 mesh = "{BOX.as_posix()}"
@@ -133,7 +136,7 @@ fit_periods = {fit}
 """
 
 
-def pedal(smoke: bool) -> list:
+def pedal(smoke: bool, out: Path) -> list:
     rows = []
     amplitude = 0.021  # 2a/λ = 0.042: ten particles per wave height at 24 and 36 particles over the depth
     for ratio, finest in ((0.1, 24), (0.15, 36)):
@@ -142,7 +145,7 @@ def pedal(smoke: bool) -> list:
             dx = ratio / n
             scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if smoke else 8, 1 if smoke else 6))
             errors = result.amplitude / result.theory_amplitude - 1
-            rows.append({"h_over_lambda": ratio, "h_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
+            rows.append({"depth_over_wavelength": ratio, "depth_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
                          "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
                          "mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
                          "worst_probe_error": float(errors[np.argmax(np.abs(errors))]),
@@ -151,7 +154,7 @@ def pedal(smoke: bool) -> list:
     return rows
 
 
-def piston(smoke: bool) -> list:
+def piston(smoke: bool, out: Path) -> list:
     rows = []
     wavelength, steepness = 1.0, 0.05
     depth_cells = {0.02: 12, 0.01: 24, 0.007: 34}  # h = 0.24 m (kh = 1.51), a whole number of spacings
@@ -190,51 +193,74 @@ fit_periods = {1 if smoke else 3}
     return rows
 
 
-def rao(smoke: bool) -> list:
-    """The rounded-bilge box (experiments/rao_rounded_box.toml) at λ = 1.05 m (λ/L = 3.5, by its heave peak),
-    pedal point at the default RAO protocol, against bem2d's periodic-tank reference at the point's ω."""
-    from fsiwave.rao import load_study, run_study
-
+def _rao_rows(study, base, wall) -> list:
     rows = []
-    for dx in ((0.03,) if smoke else (0.02, 0.014, 0.01)):
-        if "--finest" not in sys.argv and dx == 0.01:
-            continue
-        base = load_study(HERE / "rao_rounded_box.toml",
-                          overrides=[f"sph.dx={dx}", "sweep.wavelengths=[1.05]"]
-                          + (["sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
-        start = time.perf_counter()
-        study = run_study(base, OUT / f"rao_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}", method="pedal",
-                          progress=False)
-        wall = time.perf_counter() - start
-        row = study.rows[0]
-        ref = min(study.reference, key=lambda r: abs(r.omega - row["omega"]))
-        rows.append({"dx": dx, "wavelength": row["wavelength"], "omega": row["omega"],
+    for row in study.rows:
+        # each wavemaker's points against the reference with its own incident wave (bem2d-pedal: deep water)
+        ref = min((r for r in study.reference if r.method == f"bem2d-{row['method']}"),
+                  key=lambda r: abs(r.omega - row["omega"]))
+        rows.append({"dx": base.sph.dx, "wavelength": row["wavelength"], "omega": row["omega"],
                      "heave": row["heave_amplitude"], "heave_bem2d": ref.heave_amplitude,
                      "heave_error": row["heave_amplitude"] / ref.heave_amplitude - 1,
                      "heave_phase_diff_deg": (row["heave_phase"] - ref.heave_phase + 180) % 360 - 180,
                      "pitch": row["pitch_amplitude"], "pitch_bem2d": ref.pitch_amplitude,
                      "pitch_error": row["pitch_amplitude"] / ref.pitch_amplitude - 1,
+                     "pitch_phase_diff_deg": (row["pitch_phase"] - ref.pitch_phase + 180) % 360 - 180,
+                     "incident_error": row.get("incident_error"),
                      "incident_body_run_ratio": row.get("incident_body_run_ratio"),
-                     "steps": int(row["steps"]), "particles": int(row["particles"]), "wall_s": round(wall, 1),
-                     "provenance": provenance(dump_toml(base))})
+                     "steps": int(row["steps"]), "particles": int(row["particles"]),
+                     "wall_s": round(wall, 1), "provenance": provenance(dump_toml(base))})
     return rows
 
 
-CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao}
+def rao(smoke: bool, out: Path) -> list:
+    """The rounded-bilge box (rao_rounded_box.toml) at λ = 1.05 m (λ/L = 3.5, between its heave peak and its
+    pitch resonance), pedal point at the default RAO protocol, against bem2d's reference at the point's ω."""
+    from fsiwave.rao import load_study, run_study
+
+    rows = []
+    for dx in ((0.03,) if smoke else (0.02, 0.014) + ((0.01,) if "--finest" in sys.argv else ())):
+        base = load_study(HERE / "rao_rounded_box.toml", overrides=[f"sph.dx={dx}", "sweep.wavelengths=[1.05]"]
+                          + (["sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+        start = time.perf_counter()
+        study = run_study(base, out / "raw" / f"rao_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}",
+                          method="pedal", progress=False)
+        rows += _rao_rows(study, base, time.perf_counter() - start)
+    return rows
+
+
+def third(smoke: bool, out: Path) -> list:
+    """The third hull (rao_third_hull.toml) at its three wavelengths, at the defaults."""
+    from fsiwave.rao import load_study, run_study
+
+    base = load_study(HERE / "rao_third_hull.toml", overrides=(
+        ["sph.dx=0.03", "sweep.wavelengths=[1.2]", "sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+    start = time.perf_counter()
+    study = run_study(base, out / "raw" / f"third{'_smoke' if smoke else ''}", method="pedal",
+                      workers=1 if smoke else 2, progress=False)
+    return _rao_rows(study, base, time.perf_counter() - start)
+
+
+CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao, "third": third}
 
 
 def main(argv) -> int:
     smoke = "--smoke" in argv
+    out = HERE / "results"
+    if "--out" in argv:
+        out = Path(argv[argv.index("--out") + 1])
+        argv = argv[:argv.index("--out")] + argv[argv.index("--out") + 2:]
     names = [a for a in argv if not a.startswith("--")]
+    names = list(CASES) if names == ["all"] else names
     unknown = [n for n in names if n not in CASES]
     if not names or unknown:
-        print(f"usage: right_by_default.py CASE [CASE ...] [--smoke]; CASE in {', '.join(CASES)}"
+        print(f"usage: run.py CASE [CASE ...] [--smoke] [--out DIR]; CASE in {', '.join(CASES)} or all"
               + (f" (unknown: {', '.join(unknown)})" if unknown else ""), file=sys.stderr)
         return 2
-    OUT.mkdir(parents=True, exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     for name in names:
-        rows = CASES[name](smoke)
-        path = OUT / f"{name}{'_smoke' if smoke else ''}.json"
+        rows = CASES[name](smoke, out)
+        path = out / f"{name}{'_smoke' if smoke else ''}.json"
         path.write_text(json.dumps(rows, indent=1))
         for row in rows:
             print(name, {k: v for k, v in row.items() if k not in ("provenance", "summary", "settle")}, flush=True)
