@@ -7,13 +7,14 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
 - ``box``: the 0.3 m box barge (draft 0.08 m, G 0.05 m above the keel, heave and pitch free) released
   level in the same still tank for 20 s: its heave against its draft (target < 1 %) and its pitch (target
   < 0.2°) after the first second.
-- ``pedal``: the pedal tank (λ = 1 m) at h/λ = 0.1 and 0.15 with ten particles per wave height at the
-  finest spacing: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
-- ``piston``: a piston tank at kh = 1.5 (λ = 1 m, H/λ = 0.05, damping beach one wavelength long): the
+- ``pedal``: the pedal tank (λ = 1 m, 2a/λ = 0.042, 8 periods fitted over the last 6) at h/λ = 0.1 (12 / 17 /
+  24 particles over the depth) and 0.15 (18 / 24 / 36), ten particles per wave height at the finest: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
+- ``piston``: a piston tank at kh ≈ 1.5 (λ = 1 m, h ≈ 0.24 m, H/λ = 0.05, damping beach one wavelength long,
+  dx = 14 and 10 mm): the
   incident wave at 1-2 λ from the paddle, separated from the reflected one over eight probes, against
   Biésel (target 3 %).
 - ``rao``: the rounded-bilge box's pedal RAO point at λ/L = 3.5 (near its heave peak) against bem2d, at
-  dx = 20 and 14 mm (``--finest`` adds 10 mm).
+  dx = 20 and 15 mm (``--dx A,B`` for others; a rerun replaces only the rows it measures).
 - ``third``: a hull the scheme was not tuned on (``rao_third_hull.toml``: a barge of beam / draft 6, its
   centre of gravity at the waterline, surge free on no spring), pedal RAO points at three wavelengths
   across its heave peak, against bem2d.
@@ -85,21 +86,18 @@ fit_periods = 1.0
 {body}"""
 
 
-def still(smoke: bool, out: Path) -> list:
-    rows = []
+def still(smoke: bool, out: Path):
     for dx in ((0.05,) if smoke else (0.02, 0.01)):
         scene, result, _, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0))
         t, diag = result.time, result.diagnostics
         late = t > 1.0
         level = diag["mean_level"]
-        rows.append({"dx": dx, "max_speed_over_sqrt_g_dx": float(np.max(diag["max_speed"][late]) / math.sqrt(GRAVITY * dx)),
-                     "level_drift_over_dx": float(np.max(np.abs(level - level[0])) / dx),
-                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
-    return rows
+        yield ({"dx": dx, "max_speed_over_sqrt_g_dx": float(np.max(diag["max_speed"][late]) / math.sqrt(GRAVITY * dx)),
+                "level_drift_over_dx": float(np.max(np.abs(level - level[0])) / dx),
+                **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
-def box(smoke: bool, out: Path) -> list:
-    rows = []
+def box(smoke: bool, out: Path):
     body = f"""[body]
 mesh = "{BOX.as_posix()}"
 draft = 0.08
@@ -111,11 +109,10 @@ x = 0.5
         rec = sim.solver.driven[-1].recorder.arrays()
         t, motion = rec["time"], rec["motion"]
         late = t > 1.0
-        rows.append({"dx": dx, "draft_over_dx": 0.08 / dx,
-                     "heave_over_draft": float(np.max(np.abs(motion[late, 1] - motion[0, 1])) / 0.08),
-                     "pitch_deg": float(np.degrees(np.max(np.abs(motion[late, 4])))),
-                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
-    return rows
+        yield ({"dx": dx, "draft_over_dx": 0.08 / dx,
+                "heave_over_draft": float(np.max(np.abs(motion[late, 1] - motion[0, 1])) / 0.08),
+                "pitch_deg": float(np.degrees(np.max(np.abs(motion[late, 4])))),
+                **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
 def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
@@ -136,30 +133,26 @@ fit_periods = {fit}
 """
 
 
-def pedal(smoke: bool, out: Path) -> list:
-    rows = []
+def pedal(smoke: bool, out: Path):
     amplitude = 0.021  # 2a/λ = 0.042: ten particles per wave height at 24 and 36 particles over the depth
-    for ratio, finest in ((0.1, 24), (0.15, 36)):
-        resolutions = (finest // 3,) if smoke else (finest // 2, round(finest / math.sqrt(2)), finest)
-        for n in resolutions:
+    # particles over the depth: a whole number of spacings over the depth and over the 1 m tank
+    for ratio, resolutions in ((0.1, (12, 17, 24)), (0.15, (18, 24, 36))):
+        for n in (resolutions[:1] if smoke else resolutions):
             dx = ratio / n
             scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if smoke else 8, 1 if smoke else 6))
             errors = result.amplitude / result.theory_amplitude - 1
-            rows.append({"depth_over_wavelength": ratio, "depth_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
-                         "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
-                         "mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
-                         "worst_probe_error": float(errors[np.argmax(np.abs(errors))]),
-                         "probe_spread": float(result.probe_spread), **_cost(scene, result, wall),
-                         "provenance": provenance(dump_toml(scene.config))})
-    return rows
+            yield ({"depth_over_wavelength": ratio, "depth_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
+                    "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
+                    "mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
+                    "worst_probe_error": float(errors[np.argmax(np.abs(errors))]),
+                    "probe_spread": float(result.probe_spread), **_cost(scene, result, wall),
+                    "provenance": provenance(dump_toml(scene.config))})
 
 
-def piston(smoke: bool, out: Path) -> list:
-    rows = []
+def piston(smoke: bool, out: Path):
     wavelength, steepness = 1.0, 0.05
-    depth_cells = {0.02: 12, 0.01: 24, 0.007: 34}  # h = 0.24 m (kh = 1.51), a whole number of spacings
-    for dx in ((0.02,) if smoke else (0.01, 0.007)):
-        depth = depth_cells[dx] * dx
+    for dx in ((0.02,) if smoke else _spacings((0.014, 0.01))):
+        depth = round(0.24 / dx) * dx  # h ≈ 0.24 m (kh ≈ 1.5), a whole number of spacings
         probes = [round(wavelength * (1.0 + i / 8), 4) for i in range(9)]
         text = f"""
 [tank]
@@ -184,52 +177,47 @@ fit_periods = {1 if smoke else 3}
         k = float(dispersion_k(omega, depth, GRAVITY))
         complex_amplitude = result.amplitude * np.exp(1j * result.phase)
         split = separate_amplitudes(np.asarray(probes), complex_amplitude, k)
-        rows.append({"dx": dx, "kh": k * depth, "H_over_dx": steepness * wavelength / dx,
-                     "biesel_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
-                     "incident_mm": 1e3 * abs(split.incident), "reflected_mm": 1e3 * abs(split.reflected),
-                     "incident_error": float(abs(split.incident) / result.theory_amplitude - 1),
-                     "probe_mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
-                     **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
-    return rows
+        yield ({"dx": dx, "kh": k * depth, "H_over_dx": steepness * wavelength / dx,
+                "biesel_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
+                "incident_mm": 1e3 * abs(split.incident), "reflected_mm": 1e3 * abs(split.reflected),
+                "incident_error": float(abs(split.incident) / result.theory_amplitude - 1),
+                "probe_mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
+                **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
-def _rao_rows(study, base, wall) -> list:
-    rows = []
+def _rao_rows(study, base, wall):
     for row in study.rows:
         # each wavemaker's points against the reference with its own incident wave (bem2d-pedal: deep water)
         ref = min((r for r in study.reference if r.method == f"bem2d-{row['method']}"),
                   key=lambda r: abs(r.omega - row["omega"]))
-        rows.append({"dx": base.sph.dx, "wavelength": row["wavelength"], "omega": row["omega"],
-                     "heave": row["heave_amplitude"], "heave_bem2d": ref.heave_amplitude,
-                     "heave_error": row["heave_amplitude"] / ref.heave_amplitude - 1,
-                     "heave_phase_diff_deg": (row["heave_phase"] - ref.heave_phase + 180) % 360 - 180,
-                     "pitch": row["pitch_amplitude"], "pitch_bem2d": ref.pitch_amplitude,
-                     "pitch_error": row["pitch_amplitude"] / ref.pitch_amplitude - 1,
-                     "pitch_phase_diff_deg": (row["pitch_phase"] - ref.pitch_phase + 180) % 360 - 180,
-                     "incident_error": row.get("incident_error"),
-                     "incident_body_run_ratio": row.get("incident_body_run_ratio"),
-                     "steps": int(row["steps"]), "particles": int(row["particles"]),
-                     "wall_s": round(wall, 1), "provenance": provenance(dump_toml(base))})
-    return rows
+        yield ({"dx": base.sph.dx, "wavelength": row["wavelength"], "omega": row["omega"],
+                "heave": row["heave_amplitude"], "heave_bem2d": ref.heave_amplitude,
+                "heave_error": row["heave_amplitude"] / ref.heave_amplitude - 1,
+                "heave_phase_diff_deg": (row["heave_phase"] - ref.heave_phase + 180) % 360 - 180,
+                "pitch": row["pitch_amplitude"], "pitch_bem2d": ref.pitch_amplitude,
+                "pitch_error": row["pitch_amplitude"] / ref.pitch_amplitude - 1,
+                "pitch_phase_diff_deg": (row["pitch_phase"] - ref.pitch_phase + 180) % 360 - 180,
+                "incident_error": row.get("incident_error"),
+                "incident_body_run_ratio": row.get("incident_body_run_ratio"),
+                "steps": int(row["steps"]), "particles": int(row["particles"]),
+                "wall_s": round(wall, 1), "provenance": provenance(dump_toml(base))})
 
 
-def rao(smoke: bool, out: Path) -> list:
+def rao(smoke: bool, out: Path):
     """The rounded-bilge box (rao_rounded_box.toml) at λ = 1.05 m (λ/L = 3.5, between its heave peak and its
     pitch resonance), pedal point at the default RAO protocol, against bem2d's reference at the point's ω."""
     from fsiwave.rao import load_study, run_study
 
-    rows = []
-    for dx in ((0.03,) if smoke else (0.02, 0.014) + ((0.01,) if "--finest" in sys.argv else ())):
+    for dx in ((0.03,) if smoke else _spacings((0.02, 0.015))):
         base = load_study(HERE / "rao_rounded_box.toml", overrides=[f"sph.dx={dx}", "sweep.wavelengths=[1.05]"]
                           + (["sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
         start = time.perf_counter()
         study = run_study(base, out / "raw" / f"rao_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}",
                           method="pedal", progress=False)
-        rows += _rao_rows(study, base, time.perf_counter() - start)
-    return rows
+        yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
-def third(smoke: bool, out: Path) -> list:
+def third(smoke: bool, out: Path):
     """The third hull (rao_third_hull.toml) at its three wavelengths, at the defaults."""
     from fsiwave.rao import load_study, run_study
 
@@ -238,18 +226,32 @@ def third(smoke: bool, out: Path) -> list:
     start = time.perf_counter()
     study = run_study(base, out / "raw" / f"third{'_smoke' if smoke else ''}", method="pedal",
                       workers=1 if smoke else 2, progress=False)
-    return _rao_rows(study, base, time.perf_counter() - start)
+    yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
 CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao, "third": third}
 
 
+def _identity(row) -> tuple:
+    """What a result row is of (spacing, wave, depth), so that a rerun of it replaces it."""
+    return tuple(row.get(k) for k in ("dx", "wavelength", "depth_over_wavelength"))
+
+
+def _spacings(default: tuple) -> tuple:
+    """``--dx A,B`` on the command line, else ``default`` (m)."""
+    if "--dx" in sys.argv:
+        return tuple(float(v) for v in sys.argv[sys.argv.index("--dx") + 1].split(","))
+    return default
+
+
 def main(argv) -> int:
     smoke = "--smoke" in argv
     out = HERE / "results"
-    if "--out" in argv:
-        out = Path(argv[argv.index("--out") + 1])
-        argv = argv[:argv.index("--out")] + argv[argv.index("--out") + 2:]
+    for option in ("--out", "--dx"):
+        if option in argv:
+            if option == "--out":
+                out = Path(argv[argv.index(option) + 1])
+            argv = argv[:argv.index(option)] + argv[argv.index(option) + 2:]
     names = [a for a in argv if not a.startswith("--")]
     names = list(CASES) if names == ["all"] else names
     unknown = [n for n in names if n not in CASES]
@@ -259,10 +261,13 @@ def main(argv) -> int:
         return 2
     out.mkdir(parents=True, exist_ok=True)
     for name in names:
-        rows = CASES[name](smoke, out)
         path = out / f"{name}{'_smoke' if smoke else ''}.json"
-        path.write_text(json.dumps(rows, indent=1))
-        for row in rows:
+        rows = json.loads(path.read_text()) if path.exists() else []
+        for row in CASES[name](smoke, out):  # each row is written as soon as it is measured
+            rows = [r for r in rows if _identity(r) != _identity(row)] + [row]  # a rerun replaces its own rows
+            tmp = path.with_suffix(".json.tmp")
+            tmp.write_text(json.dumps(rows, indent=1))
+            tmp.replace(path)
             print(name, {k: v for k, v in row.items() if k not in ("provenance", "summary", "settle")}, flush=True)
     return 0
 
