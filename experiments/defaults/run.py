@@ -17,7 +17,7 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
   dx = 20 and 15 mm (``--dx A,B`` for others; a rerun replaces only the rows it measures).
 - ``third``: a hull the scheme was not tuned on (``rao_third_hull.toml``: a barge of beam / draft 6, its
   centre of gravity at the waterline, surge free on no spring), pedal RAO points at three wavelengths
-  across its heave peak, against bem2d.
+  across its heave peak, against bem2d, at dx = 20 mm (``--dx`` for others).
 
 Usage: ``python experiments/defaults/run.py CASE [CASE ...] [--smoke] [--out DIR]`` (CASE: still, box,
 pedal, piston, rao, third, or all); ``--smoke`` runs each case at one coarse spacing for a few periods (a
@@ -221,12 +221,13 @@ def third(smoke: bool, out: Path):
     """The third hull (rao_third_hull.toml) at its three wavelengths, at the defaults."""
     from fsiwave.rao import load_study, run_study
 
-    base = load_study(HERE / "rao_third_hull.toml", overrides=(
-        ["sph.dx=0.03", "sweep.wavelengths=[1.2]", "sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
-    start = time.perf_counter()
-    study = run_study(base, out / "raw" / f"third{'_smoke' if smoke else ''}", method="pedal",
-                      workers=1 if smoke else 2, progress=False)
-    yield from _rao_rows(study, base, time.perf_counter() - start)
+    for dx in ((0.03,) if smoke else _spacings((0.02,))):
+        base = load_study(HERE / "rao_third_hull.toml", overrides=[f"sph.dx={dx}"] + (
+            ["sweep.wavelengths=[1.2]", "sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+        start = time.perf_counter()
+        study = run_study(base, out / "raw" / f"third_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}",
+                          method="pedal", workers=1 if smoke else 2, progress=False)
+        yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
 CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao, "third": third}
