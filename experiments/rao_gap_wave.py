@@ -52,7 +52,7 @@ def body_free_run(dx: float, wavelength: float, periods: int, zone: bool, gap: f
 
     hull = rounded_hull(0.04)
     settings = [f'body.mesh="{hull.relative_to(HERE)}"', "sph.h_factor=2.0", 'body.slip="free-slip"',
-                "sph.alpha=0.002", "tank.length=4.0", "sweep.steepness=0.00375", f"sweep.run_periods={periods}",
+                "tank.length=4.0", "sweep.steepness=0.00375", f"sweep.run_periods={periods}",
                 f"sweep.fit_periods={periods / 2:g}", f"sweep.wavelengths=[{wavelength}]", f"sph.dx={dx}"]
     base = load_config(text=(HERE / "rao_box.toml").read_text(), overrides=settings, sweep_base=True)
     config, fig = point_config(base, SweepPoint("pedal", 0, wavelength=wavelength), RELAXED_MIN_WAVELENGTHS,

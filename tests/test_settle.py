@@ -119,7 +119,7 @@ def test_a_settled_start_is_cached_by_tank_and_spacing_and_reloaded_bit_for_bit(
     np.testing.assert_array_equal(again.particles.rho, first.particles.rho)
     assert again.info["settle_time"] == first.info["settle_time"]
     # another spacing is another tank
-    build_scene(load_config(overrides=STILL + ["sph.settle=true", "sph.dx=0.02"]))
+    build_scene(load_config(overrides=STILL + ["sph.dx=0.02"]))
     assert len(list(cache_dir().glob("*.npz"))) == 2
     # a damaged file is not trusted: the state is computed again, to the same bits
     files[0].write_bytes(b"not an npz file")
@@ -133,7 +133,7 @@ def test_the_steady_start_puts_the_linear_wave_on_the_settled_pressure():
     isobars): the steady start must add it to the settled pressure, not rebuild the lattice's rho g d."""
     wave = [o for o in STILL if not o.startswith("wave.amplitude")] + ["wave.amplitude=0.002", 'wave.start="steady"']
     settled = build_scene(load_config(overrides=STILL))
-    steady = build_scene(load_config(overrides=wave + ["sph.settle=true"]))
+    steady = build_scene(load_config(overrides=wave))
     fluid = settled.particles.kind == FLUID
     dp = steady.particles.pressure[fluid] - settled.particles.pressure[fluid]
     # the wrong answer: the lattice's hydrostatic pressure at the settled particles' heights

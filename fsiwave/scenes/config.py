@@ -255,10 +255,15 @@ class Config:
         return apply_overrides(self, [f"{k}={_toml_value(v)}" for k, v in values.items()])
 
     @property
+    def still(self) -> bool:
+        """Still water: no wave amplitude and no prescribed pedal orbit (the wavemaker stays at rest)."""
+        return self.wave.amplitude == 0.0 and self.wave.pedal_diameter == 0.0
+
+    @property
     def start(self) -> str:
         """The start the scene uses: ``wave.start``, with auto resolved (steady in a pedal tank, rest in a
-        paddle tank); still water (amplitude 0, no prescribed pedal orbit) starts at rest."""
-        if self.wave.amplitude == 0.0 and self.wave.pedal_diameter == 0.0:
+        paddle tank); still water starts at rest."""
+        if self.still:
             return "rest"
         if self.wave.start == "auto":
             return "steady" if self.tank.kind == "pedal" else "rest"

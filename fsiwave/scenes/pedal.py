@@ -93,7 +93,7 @@ def build(config: Config) -> Scene:
     column = h + (2.0 * wave.amplitude + dx if config.start == "steady" else 0.0)
     c0 = sph.c0 if sph.c0 > 0 else sound_speed(column, u_max, GRAVITY)
     nu = sph_effective_viscosity(sph.alpha, sph.h_factor * dx, c0, dim) + sph.nu
-    still = wave.amplitude == 0 and wave.pedal_diameter == 0
+    still = config.still
     try:
         # Still water (amplitude 0): a design at a nominal amplitude fixes ω; the orbit is then set to zero.
         design = pedal_design(h, wave.wavelength, 1e-3 * h if still else wave.amplitude,
