@@ -15,7 +15,8 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from body_tank import G, RHO0, box_polygon, submerged_tank  # noqa: E402
+from fsiwave.constants import GRAVITY as G, WATER_DENSITY as RHO0  # noqa: E402
+from fsiwave.scenes.body_tanks import box_polygon, submerged_tank  # noqa: E402
 
 OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_archimedes.json"
 
@@ -63,7 +64,7 @@ def main(t_end=2.0, breadth=0.2, height=0.1, centre_depth=0.2, length=2.0, depth
 
 
 if __name__ == "__main__":
-    from body_tank import options
+    from cli_options import options
 
     (dx, h_factor, suffix), args = options(sys.argv[1:])
     main(*(float(a) for a in args[:1]), dx=dx, h_factor=h_factor, suffix=suffix)

@@ -21,7 +21,8 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from body_tank import box_polygon, run, still_tank  # noqa: E402
+from fsiwave.scenes.body_tanks import box_polygon, still_tank  # noqa: E402
+from fsiwave.simulation import run_body as run  # noqa: E402
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 
@@ -50,7 +51,7 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=
 
 
 if __name__ == "__main__":
-    from body_tank import float_option, options
+    from cli_options import float_option, options
 
     (dx, h_factor, suffix), args = options(sys.argv[1:])
     release, release_suffix, args = float_option(args, "--release", "release")

@@ -7,12 +7,12 @@ section in the same depth from the 2D Rankine-panel solver fsiwave.theory.bem2d 
 against published rectangle data), and the damped free-decay period from the complex root of
 -ω²(m + A33) - iωB33 + C33 = 0.  Target: SPH period within 5 % of the linear estimate, amplitude
 decaying.  Writes experiments/results/body_heave_decay*.json.
-Usage: python experiments/body_heave_decay.py [--dx DX] [--h-factor H] [--slip free-slip]
+At the library's numerical defaults (a no-slip bed, a free-slip hull); ``--slip`` sets both alike.
+Usage: python experiments/body_heave_decay.py [--dx DX] [--h-factor H] [--slip no-slip|free-slip]
 [t_end [alpha [tank_length]]]
 """
 
 import json
-import math
 import pathlib
 import sys
 import time
@@ -20,46 +20,19 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from body_tank import G, RHO0, box_polygon, run, still_tank  # noqa: E402
+from fsiwave.constants import GRAVITY as G, WATER_DENSITY as RHO0  # noqa: E402
+from fsiwave.scenes.body_tanks import box_polygon, still_tank  # noqa: E402
+from fsiwave.simulation import run_body as run  # noqa: E402
+from fsiwave.analysis.harmonics import zero_crossing_period as measured_period  # noqa: E402
+from fsiwave.studies.heave_decay import heave_decay_estimate  # noqa: E402
 
 OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_heave_decay.json"
 BEAM, HEIGHT, DRAFT, DEPTH = 0.32, 0.2, 0.1, 0.4
 
 
 def linear_estimate():
-    """Undamped natural period, damped decay period and damping ratio from bem2d added mass and damping."""
-    from fsiwave.theory.bem2d import rectangle, section_rao
-
-    poly = rectangle(BEAM, DRAFT)
-    mass = RHO0 * BEAM * DRAFT
-    stiffness = RHO0 * G * BEAM
-    inertia = mass * (BEAM ** 2 + HEIGHT ** 2) / 12
-
-    def coefficients(omega):
-        r = section_rao(poly, omega, DEPTH, mass, (0.0, 0.0), inertia)
-        return float(r.added_mass[1, 1]), float(r.damping[1, 1])
-
-    omega = math.sqrt(stiffness / (2 * mass))
-    for _ in range(30):
-        a33, b33 = coefficients(omega)
-        new = math.sqrt(stiffness / (mass + a33))
-        if abs(new - omega) < 1e-10 * omega:
-            break
-        omega = new
-    omega_n, a_n, b_n = omega, a33, b33
-    # damped root: s = -ζω_n ± iω_d of (m + A) s² + B s + C = 0, coefficients at ω_d
-    omega_d = omega_n
-    for _ in range(30):
-        a33, b33 = coefficients(omega_d)
-        total = mass + a33
-        zeta = b33 / (2 * math.sqrt(stiffness * total))
-        new = math.sqrt(stiffness / total) * math.sqrt(1 - zeta ** 2)
-        if abs(new - omega_d) < 1e-10 * omega_d:
-            break
-        omega_d = new
-    return {"omega_n": omega_n, "period_n": 2 * math.pi / omega_n, "added_mass_ratio_n": a_n / mass,
-            "damping_n": b_n, "omega_d": omega_d, "period_d": 2 * math.pi / omega_d, "zeta": zeta,
-            "added_mass_ratio_d": a33 / mass}
+    """Undamped natural period, damped decay period and damping ratio of this box from bem2d's coefficients."""
+    return heave_decay_estimate(BEAM, DRAFT, HEIGHT, DEPTH)
 
 
 def linear_time_domain(offset, t_end, dt=1e-3, omegas=None):
@@ -93,20 +66,13 @@ def linear_time_domain(offset, t_end, dt=1e-3, omegas=None):
     return times, x, a_inf / mass
 
 
-def measured_period(t, y):
-    """Mean period (s) from successive zero crossings (both directions) of y(t), and the crossing times."""
-    s = np.sign(y)
-    idx = np.flatnonzero(s[:-1] * s[1:] < 0)
-    times = t[idx] - y[idx] * (t[idx + 1] - t[idx]) / (y[idx + 1] - y[idx])
-    return 2.0 * np.mean(np.diff(times)), times
-
-
-def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix="", slip="no-slip"):
+def main(t_end=2.5, alpha=None, length=3.0, dx=0.02, h_factor=None, suffix="", slip=None):
     ref = linear_estimate()
     offset = -0.2 * DRAFT
     particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=dx, length=length, depth=DEPTH, draft=DRAFT,
                                          cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=offset,
-                                         alpha=alpha, h_factor=h_factor, slip=slip)
+                                         alpha=alpha, h_factor=h_factor,
+                                         **({} if slip is None else {"slip": slip, "body_slip": slip}))
     start = time.time()
     t, motion, force, solver = run(particles, params, body, t_end, every=5)
     wall = time.time() - start
@@ -122,7 +88,8 @@ def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix="", s
     ref["cummins_crossings"] = lin_crossings.tolist()
     ref["cummins_half_cycle_peaks"] = lin_peaks
     ref["added_mass_inf_ratio"] = a_inf_ratio
-    result = {"reference": ref, "t_end": t_end, "alpha": alpha, "dx": dx, "h_factor": params.h_factor, "slip": slip, "tank_length": length, "particles": int(particles.n),
+    result = {"reference": ref, "t_end": t_end, "alpha": params.alpha, "dx": dx, "h_factor": params.h_factor, "slip": params.slip,
+              "body_slip": params.body_slip, "tank_length": length, "particles": int(particles.n),
               "steps": int(solver.n_steps), "wall_seconds": wall, "initial_offset": offset,
               "period_sph_all_crossings": float(period), "period_sph_first_two": float(period_early),
               "crossings": crossings.tolist(), "half_cycle_peaks": peaks,
@@ -130,7 +97,7 @@ def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix="", s
               "error_vs_undamped": float(period_early / ref["period_n"] - 1),
               "heave_series": [[float(a), float(b)] for a, b in zip(t[::4], y[::4])]}
     OUT.parent.mkdir(exist_ok=True)
-    out = OUT if alpha == 0.02 and length == 3.0 else OUT.with_name(f"body_heave_decay_a{alpha:g}_L{length:g}.json")
+    out = OUT if alpha is None and length == 3.0 else OUT.with_name(f"body_heave_decay_a{params.alpha:g}_L{length:g}.json")
     if suffix:
         out = out.with_name(out.stem + suffix + ".json")
     out.write_text(json.dumps(result, indent=1))
@@ -145,8 +112,9 @@ def main(t_end=2.5, alpha=0.02, length=3.0, dx=0.02, h_factor=None, suffix="", s
 
 
 if __name__ == "__main__":
-    from body_tank import options, slip_option
+    from cli_options import options, slip_option
 
     (dx, h_factor, suffix), args = options(sys.argv[1:])
     slip, slip_suffix, args = slip_option(args)
+    slip = slip if slip_suffix else None
     main(*(float(a) for a in args[:3]), dx=dx, h_factor=h_factor, suffix=suffix + slip_suffix, slip=slip)

@@ -18,7 +18,9 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from body_tank import float_option, run, slip_option, still_tank  # noqa: E402
+from cli_options import float_option, slip_option  # noqa: E402
+from fsiwave.simulation import run_body as run  # noqa: E402
+from fsiwave.scenes.body_tanks import still_tank  # noqa: E402
 
 RADIUS, OMEGA, THETA = 0.1, 7.16, 0.1
 

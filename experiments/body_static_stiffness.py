@@ -13,7 +13,9 @@ import sys
 
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from body_tank import G, box_polygon, run, still_tank  # noqa: E402
+from fsiwave.constants import GRAVITY as G  # noqa: E402
+from fsiwave.scenes.body_tanks import box_polygon, still_tank  # noqa: E402
+from fsiwave.simulation import run_body as run  # noqa: E402
 
 OUT = pathlib.Path(__file__).resolve().parent / "results" / "body_static_stiffness.json"
 

@@ -12,8 +12,7 @@ import math
 import sys
 
 import numpy as np
-
-from body_tank import float_option
+from cli_options import float_option  # noqa: E402
 from pedal_common import RESULTS, pyplot, run_case, tank_overrides, write_csv
 
 

@@ -24,8 +24,7 @@ import math
 import sys
 
 import numpy as np
-
-from body_tank import float_option
+from cli_options import float_option  # noqa: E402
 from fsiwave.theory import dispersion_k
 from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 

@@ -27,7 +27,7 @@ from fsiwave.io.runfile import RunWriter
 from fsiwave.scenes.config import dump_toml
 from fsiwave.sph.state import FLUID
 
-__all__ = ["Simulation", "RunResult", "checkpoint_path"]
+__all__ = ["Simulation", "RunResult", "checkpoint_path", "run_body"]
 
 
 @dataclass
@@ -355,6 +355,21 @@ class Simulation:
                          time=time, eta=eta, diagnostics=diagnostics, particles=particles, steps=total_steps,
                          wall_seconds=wall, particle_steps_per_second=rate, status=status, path=path,
                          profile=profile, omega=scene.omega)
+
+
+def run_body(particles, params, body, t_end: float, every: int = 10, callback=None):
+    """Advance a solver with ``body`` as its only driven group from t = 0 to ``t_end`` (s) in memory, calling
+    ``callback(solver)`` after every step if given; the body's state is recorded every ``every`` steps.
+    For the tanks of :mod:`fsiwave.scenes.body_tanks`. Returns (time s, motion, fluid_force, solver), the
+    motion and force columns as :class:`fsiwave.bodies.BodyRecorder` stores them."""
+    from fsiwave.bodies import BodyRecorder
+    from fsiwave.sph import Solver
+
+    body.recorder = BodyRecorder(every=every)
+    solver = Solver(particles, params, driven=[body])
+    solver.advance(t_end, callback=callback)
+    data = body.recorder.arrays()
+    return data["time"], data["motion"], data["fluid_force"], solver
 
 
 def _threads() -> int:

@@ -4,41 +4,21 @@ References: a body released at its equilibrium stays there (hydrostatic balance)
 a fixed submerged body feels the time-averaged vertical force ρ g V (Archimedes);
 the solver's call order drives the body's kick-drift-kick consistently.
 
-At the library's default h = 1.3 dx the runs must be short (0.5-0.6 s): in longer still-water runs the
-fluid lattice rearranges at about 0.6-0.8 s (fluid kinetic energy jumps from ~0.002 to ~0.2 J/m, also
-without a body), after which a free box lists by 1-2 degrees. At h = 2 dx the lattice stays still, so the
-equilibrium is also checked over 3 s there; see docs/bodies.md for the long-run numbers.
+The tanks are :mod:`fsiwave.scenes.body_tanks` at the library's numerical defaults (h = 2 dx, α = 0.002, a
+no-slip bed and a free-slip hull) unless a test says otherwise; see docs/bodies.md for the long-run numbers.
 """
 
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "experiments"))
-
-from body_tank import box_polygon, run, still_tank, submerged_tank  # noqa: E402
+from fsiwave.scenes.body_tanks import box_polygon, still_tank, submerged_tank
+from fsiwave.simulation import run_body as run
 
 pytestmark = pytest.mark.slow
 
 DX = 0.02
-
-
-def test_box_released_at_equilibrium_stays_there():
-    draft = 0.1
-    particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=0.3, draft=draft,
-                                         cog=(0.0, 0.06), dofs=("heave", "pitch"))
-    t, motion, force, solver = run(particles, params, body, 0.6, every=10)
-    y0 = body.hydrostatics.cog_position[1]
-    heave = motion[:, 1] - y0
-    pitch = np.degrees(motion[:, 4])
-    assert np.max(np.abs(heave)) < 0.01 * draft
-    assert np.max(np.abs(pitch)) < 0.2
-    # the pairwise fluid force carries the weight on average
-    late = t > 0.2
-    assert np.mean(force[late, 1]) == pytest.approx(body.mass * 9.81, rel=0.02)
 
 
 def test_archimedes_on_a_fixed_submerged_box():
@@ -47,8 +27,7 @@ def test_archimedes_on_a_fixed_submerged_box():
     h = 1.3 dx the collapsing lattice gives +1.5 % (experiments/body_archimedes.py, docs/bodies.md)."""
     breadth, height = 0.2, 0.1
     poly = box_polygon(breadth, height) - np.array([0.0, height / 2])
-    particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=0.01, length=1.2, depth=0.3,
-                                             h_factor=2.0)
+    particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=0.01, length=1.2, depth=0.3)
     # averaged over 0.5-1.0 s, after the start-up pressure waves have died down
     t, motion, force, solver = run(particles, params, body, 1.0, every=5)
     late = t > 0.5
@@ -58,10 +37,12 @@ def test_archimedes_on_a_fixed_submerged_box():
     np.testing.assert_allclose(motion[:, :2], [[0.6, -0.15]] * len(t), atol=1e-15)
 
 
-def test_box_stays_at_equilibrium_for_3_s_at_h_2dx():
+def test_box_released_at_equilibrium_stays_there_for_3_s():
+    """Released level at its draft, the box stays within 1 % of its draft and 0.2° for 3 s and the pairwise
+    fluid force carries its weight within 1 %."""
     draft = 0.1
     particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=0.3, draft=draft,
-                                         cog=(0.0, 0.06), dofs=("heave", "pitch"), h_factor=2.0)
+                                         cog=(0.0, 0.06), dofs=("heave", "pitch"))
     t, motion, force, solver = run(particles, params, body, 3.0, every=20)
     heave = motion[:, 1] - body.hydrostatics.cog_position[1]
     assert np.max(np.abs(heave)) < 0.01 * draft
@@ -74,16 +55,18 @@ def test_heave_free_decay_period_matches_linear_theory():
     back round the periodic tank during the first cycle and a half): the zero crossings give the damped
     period of the linear heave equation with bem2d's added mass and damping within 5 % (measured −0.8 %),
     and the motion decays (experiments/body_heave_decay.py)."""
-    from body_heave_decay import BEAM, DEPTH, DRAFT, HEIGHT, linear_estimate, measured_period
+    from fsiwave.analysis.harmonics import zero_crossing_period
+    from fsiwave.studies.heave_decay import heave_decay_estimate
+
+    BEAM, HEIGHT, DRAFT, DEPTH = 0.32, 0.2, 0.1, 0.4
 
     particles, params, body = still_tank(box_polygon(BEAM, HEIGHT), dx=DX, length=6.0, depth=DEPTH, draft=DRAFT,
-                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=-0.2 * DRAFT,
-                                         h_factor=2.0)
+                                         cog=(0.0, HEIGHT / 2), dofs=("heave",), heave_offset=-0.2 * DRAFT)
     t, motion, force, solver = run(particles, params, body, 1.35, every=5)
     y = motion[:, 1] - body.hydrostatics.cog_position[1]
-    period, crossings = measured_period(t, y)
+    period, crossings = zero_crossing_period(t, y)
     assert len(crossings) == 3  # up, down, up within 1.35 s
-    assert period == pytest.approx(linear_estimate()["period_d"], rel=0.05)
+    assert period == pytest.approx(heave_decay_estimate(BEAM, DRAFT, HEIGHT, DEPTH)["period_d"], rel=0.05)
     # each half-cycle's extreme is smaller than the one before, starting from the 20 % release offset
     first = np.abs(y[(t > crossings[0]) & (t < crossings[1])]).max()
     second = np.abs(y[(t > crossings[1]) & (t < crossings[2])]).max()
@@ -95,9 +78,9 @@ def test_free_slip_hull_radiates_like_linear_theory(tmp_path):
     water at h = 2 dx: with a free-slip hull the heave added mass and radiation damping are those of the
     2D potential-flow solver (measured +3.2 % and +2.8 %, docs/bodies.md); a no-slip hull's viscous layer
     adds 23 % to the damping at α = 0.01, which is why `body.slip` exists."""
-    from body_radiation import main as forced_heave
+    from fsiwave.studies.radiation import forced_radiation
 
-    result = forced_heave(6.7, 0.002, dx=DX, h_factor=2.0, slip="free-slip", out=tmp_path / "radiation.json")
+    result = forced_radiation(6.7, dx=DX, slip="free-slip")
     assert abs(result["sph_A33"] / result["bem_A33"] - 1) < 0.06, result
     assert abs(result["sph_B33"] / result["bem_B33"] - 1) < 0.06, result
 
@@ -194,8 +177,7 @@ def test_box_three_spacings_above_the_bed_lets_no_particle_through():
 
     depth = 0.16
     particles, params, body = still_tank(box_polygon(0.32, 0.2), dx=DX, length=1.2, depth=depth, draft=0.1,
-                                         cog=(0.0, 0.06), dofs=("heave", "pitch"), h_factor=2.0,
-                                         pitch_offset=math.radians(2.0))
+                                         cog=(0.0, 0.06), dofs=("heave", "pitch"), pitch_offset=math.radians(2.0))
     lowest = []
 
     def watch(solver):

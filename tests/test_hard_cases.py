@@ -10,13 +10,11 @@ Time-step safety: a user step above the stable limit is refused.
 
 import math
 import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "experiments"))
-from stability import breaking_diameter, pedal_overrides, run_tank, slamming_drop  # noqa: E402
+from fsiwave.studies.hard_cases import breaking_diameter, pedal_overrides, run_tank, slamming_drop
 
 G = 9.81
 STEEP = dict(depth=0.5, wavelength=1.0, steepness=0.10, dx=0.05, periods=2.5, ramp=1.0, fit=1.0)

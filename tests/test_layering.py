@@ -2,6 +2,7 @@
 
 import ast
 import pathlib
+import re
 
 import pytest
 
@@ -18,7 +19,11 @@ FORBIDDEN = {
     "analysis": {"fsiwave.scenes", "fsiwave.sph", "fsiwave.bodies", "numba", "trimesh"},
     "scenes": {"fsiwave.analysis", "matplotlib"},
     "rao": {"fsiwave.commands", "fsiwave.cli"},
+    "studies": {"fsiwave.commands", "fsiwave.cli"},
 }
+# the validation studies' runners sit above every layer but the CLI: nothing below may build on them
+for _layer in ("theory", "sph", "bodies", "io", "analysis", "scenes", "rao"):
+    FORBIDDEN[_layer] = FORBIDDEN[_layer] | {"fsiwave.studies"}
 
 
 def _module_name(path):
@@ -106,3 +111,21 @@ def test_numba_flags_have_one_home():
             if decorator in text:
                 offending.append(f"{path.relative_to(PACKAGE)}: {decorator}")
     assert not offending, offending
+
+
+EXPERIMENTS = PACKAGE.parent / "experiments"
+
+
+def test_nothing_imports_the_experiments():
+    """The studies in ``experiments/`` build on the library, never the other way round: no module and no test
+    imports an experiment script or puts ``experiments/`` on ``sys.path``."""
+    scripts = {path.stem for path in EXPERIMENTS.rglob("*.py")} - {"run"}
+    assert {"stability", "cli_options", "rao_box_sweep"} <= scripts  # the scan knows the scripts it guards
+    offending = []
+    for root in (PACKAGE, PACKAGE.parent / "tests"):
+        for path in sorted(root.rglob("*.py")):
+            if re.search(r"sys\.path\.(insert|append)\([^\n]*experiments", path.read_text()):
+                offending.append(f"{path.relative_to(PACKAGE.parent)} puts experiments/ on sys.path")
+            offending += [f"{path.relative_to(PACKAGE.parent)} imports {name}" for name in _imports(path)
+                          if name.split(".")[0] in scripts or name.split(".")[0] == "experiments"]
+    assert not offending, "\n".join(offending)

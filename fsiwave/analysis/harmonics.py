@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["HarmonicFit", "fit_harmonic", "fit_last_periods"]
+__all__ = ["HarmonicFit", "fit_harmonic", "fit_last_periods", "zero_crossing_period"]
 
 
 @dataclass(frozen=True)
@@ -190,3 +190,13 @@ def fit_last_periods(t, signal, omega, n_periods, **kwargs) -> HarmonicFit:
                          f"{n_periods} periods ({length:.4g} s)")
     t_start = t_arr[-1] - length + dt * (1 - 1e-6)
     return fit_harmonic(t_arr, signal, omega, t_start=max(t_start, t_arr[0]), t_end=t_arr[-1], **kwargs)
+
+
+def zero_crossing_period(t, y):
+    """Mean period (s) of y(t) from its successive zero crossings in both directions (linearly interpolated,
+    times ``t`` in s, any spacing), and the crossing times (s)."""
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    s = np.sign(y)
+    idx = np.flatnonzero(s[:-1] * s[1:] < 0)
+    times = t[idx] - y[idx] * (t[idx + 1] - t[idx]) / (y[idx + 1] - y[idx])
+    return 2.0 * float(np.mean(np.diff(times))) if times.size > 1 else float("nan"), times
