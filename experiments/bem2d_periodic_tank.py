@@ -15,9 +15,8 @@ import time
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
 from fsiwave.theory import bem2d
-
-RHO, G = 1000.0, 9.81
 
 
 def main():
@@ -28,7 +27,7 @@ def main():
     parser.add_argument("--waves", type=int, nargs="+", default=[1, 2, 4], help="tank lengths in wavelengths")
     args = parser.parse_args()
     beam, draft, depth = args.beam, args.draft, args.depth
-    mass = RHO * beam * draft
+    mass = WATER_DENSITY * beam * draft
     kw = dict(mass=mass, cog=(0.0, -0.2 * draft), inertia_pitch=mass * (0.35 * beam) ** 2, incident="deep")
     poly = bem2d.rectangle(beam, draft, draft)
     print(f"box B = {beam} m, T = {draft} m, tank depth {depth} m; |heave RAO| (pitch/ka) open vs periodic")
@@ -37,7 +36,7 @@ def main():
     t0 = time.perf_counter()
     for lam_over_b in (1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 7.5, 10.0, 25.0):
         wavelength = lam_over_b * beam
-        omega = np.sqrt(G * 2 * np.pi / wavelength)
+        omega = np.sqrt(GRAVITY * 2 * np.pi / wavelength)
         open_water = bem2d.section_rao(poly, omega, depth, **kw)
         cells = []
         for n in args.waves:

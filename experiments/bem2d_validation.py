@@ -23,10 +23,10 @@ import numpy as np
 from fsiwave.analysis.rao import points_from_section, write_rao_csv
 from fsiwave.analysis.reflection import wavenumber
 from fsiwave.analysis.rao_plots import plot_rao
-from fsiwave.theory import bem2d
+from fsiwave.constants import GRAVITY as G, WATER_DENSITY as RHO
+from fsiwave.theory import bem2d, dispersion_omega, group_speed
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-RHO, G = 1000.0, 9.81
 
 
 def _ursell():
@@ -78,7 +78,7 @@ def box_identities(ks):
     beam, draft, depth = 0.4, 0.1, 0.5
     mass = RHO * beam * draft
     poly = bem2d.rectangle(beam, draft, 0.1)
-    omega = np.sqrt(G * ks * np.tanh(ks * depth))
+    omega = dispersion_omega(ks, depth)
     kw = dict(depth=depth, mass=mass, cog=(0.0, -0.02), inertia_pitch=mass * (0.35 * beam) ** 2)
     res = bem2d.section_rao(poly, omega, **kw)
     far = bem2d.section_rao(poly, omega, truncation=6 * depth, **kw)
@@ -103,7 +103,7 @@ def box_profile_rao(out_dir, n):
     poly = bem2d.rectangle(length, draft, 0.08)
     wavelengths = np.linspace(0.5, 4.0, n) * length
     k = 2 * np.pi / wavelengths
-    omegas = np.sqrt(G * k * np.tanh(k * depth))
+    omegas = dispersion_omega(k, depth)
     assert np.allclose(2 * np.pi / wavenumber(omegas, depth), wavelengths)
     t0 = time.perf_counter()
     res = bem2d.section_rao(poly, omegas, depth, mass, (0.0, -0.02), mass * (0.29 * length) ** 2)
@@ -123,8 +123,8 @@ def box_profile_rao(out_dir, n):
 def haskind_newman_convergence():
     beam, draft, depth, k = 0.4, 0.1, 0.5, 20.0
     mass = RHO * beam * draft
-    omega = np.sqrt(G * k * np.tanh(k * depth))
-    c_g = 0.5 * omega / k * (1 + 2 * k * depth / np.sinh(2 * k * depth))
+    omega = dispersion_omega(k, depth)
+    c_g = group_speed(k, depth)
     print("\n5. Haskind-Newman B_ii = |X_i|²/(2ρ g c_g), rectangle at kB = 8: relative misfit %")
     print(f"{'ppw':>4} {'panels':>6} {'surge':>7} {'heave':>7} {'pitch':>7}")
     for ppw in (40, 80, 160):

@@ -23,12 +23,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 from fsiwave.bodies.hullforms import box_mesh
+from fsiwave.constants import WATER_DENSITY
 from fsiwave.theory.bem2d import rectangle, section_rao
 from fsiwave.theory.bem3d import hull_rao
 from fsiwave.theory.dispersion import dispersion_omega
 from paddle_common import RESULTS, write_rows
 
-RHO, G, DEPTH = 1000.0, 9.81, 0.3
+DEPTH = 0.3
 SECTION = dict(length=0.3, height=0.16, draft=0.08, cog_above_keel=0.05)
 WIDTHS = (0.6, 1.2)
 LAMBDA_OVER_L = (2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0)
@@ -43,7 +44,7 @@ def box(length, height, width, draft):
 def quasi_2d():
     s = SECTION
     omegas = np.array([dispersion_omega(2 * math.pi / (r * s["length"]), DEPTH) for r in LAMBDA_OVER_L])
-    mass_2d = RHO * s["length"] * s["draft"]
+    mass_2d = WATER_DENSITY * s["length"] * s["draft"]
     y_g = -s["draft"] + s["cog_above_keel"]
     inertia_2d = mass_2d * (s["length"] ** 2 + s["height"] ** 2) / 12  # per metre, about G (uniform block)
     ref = section_rao(rectangle(s["length"], s["draft"], freeboard=s["height"] - s["draft"]), omegas, DEPTH,
@@ -80,7 +81,7 @@ def quasi_2d():
 
 def box_3d():
     length, height, width, draft = 0.32, 0.2, 0.2, 0.1
-    mass = RHO * length * width * draft
+    mass = WATER_DENSITY * length * width * draft
     y_g = -draft + 0.05
     inertia = np.diag([mass * (height ** 2 + width ** 2) / 12, mass * (length ** 2 + width ** 2) / 12,
                        mass * (length ** 2 + height ** 2) / 12])

@@ -21,6 +21,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from fsiwave.constants import GRAVITY  # noqa: E402
 from fsiwave.scenes.body_tanks import box_polygon, still_tank  # noqa: E402
 from fsiwave.simulation import run_body as run  # noqa: E402
 
@@ -44,7 +45,7 @@ def case(alpha, t_end, draft=0.1, dx=0.02, h_factor=None, release=0.0, shifting=
             "equilibrium_trim_deg": float(trim), "dx": dx, "h_factor": params.h_factor, "particles": int(particles.n), "steps": int(solver.n_steps),
             "wall_seconds": wall, "max_abs_heave_over_draft": float(np.max(np.abs(heave[free])) / draft),
             "max_abs_pitch_deg": float(np.max(np.abs(pitch[free]))),
-            "mean_Fy_over_weight": float(np.mean(force[t > 0.2, 1]) / (body.mass * 9.81)),
+            "mean_Fy_over_weight": float(np.mean(force[t > 0.2, 1]) / (body.mass * GRAVITY)),
             "fluid_kinetic_energy_end": float(energy["kinetic"]),
             "heave_series": [[float(a), float(b)] for a, b in zip(t[::5], heave[::5])],
             "pitch_series_deg": [[float(a), float(b)] for a, b in zip(t[::5], pitch[::5])]}

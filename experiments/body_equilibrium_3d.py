@@ -45,6 +45,7 @@ import time
 import numpy as np
 
 from fsiwave.bodies.hullforms import box_mesh
+from fsiwave.constants import GRAVITY
 from fsiwave.errors import SimulationError
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
@@ -173,7 +174,7 @@ def main(periods: float = 4.0, dx: float = 0.025, threads: int = 1, release: flo
     t, motion = data["time"], data["motion"]
     heave = motion[:, 1] - y0
     free = t >= release
-    weight = body.mass * 9.81
+    weight = body.mass * GRAVITY
     held_force = {f"{lo:g}-{hi:g} s": float(np.mean(data["fluid_force"][(t > lo) & (t < hi) & ~free, 1]) / weight)
                   for lo, hi in ((0.1, 0.2), (0.2, 0.4), (0.4, 0.8)) if np.any((t > lo) & (t < hi) & ~free)}
     summary = {"periods": periods, "dx": dx, "threads": threads, "release": release, "settle": settle, "walls": walls,
@@ -200,7 +201,7 @@ def decay(dx: float = 0.02, threads: int = 1, duration: float = 2.0):
     first oscillations with the linear natural period; writes results/body_heave_decay_3d[_dx<DX>].json."""
     from fsiwave.theory.dispersion import dispersion_k, group_speed
 
-    wave_period = 2 * math.pi / math.sqrt(9.81 * 2 * math.pi / DECAY_TANK[0])  # the scene's (idle) wave: λ = length
+    wave_period = 2 * math.pi / math.sqrt(GRAVITY * 2 * math.pi / DECAY_TANK[0])  # the scene's (idle) wave: λ = length
     text, (length, width, depth) = scene_text(duration / wave_period, dx, threads, decay=True)
     scene = build_scene(load_config(text=text))
     body = scene.driven[-1]

@@ -17,17 +17,16 @@ import time
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
 from fsiwave.sph import Solver
 from fsiwave.sph.tanks import MARTIN_MOYCE_1952, dam_break, surge_front
-
-G = 9.81
 
 
 def run(a: float, n: int, threads: int | None, t_max: float = 3.0, samples: int = 61):
     """Front history (T, Z) of one resolution a/dx = n; returns (T, Z, steps, particles, wall seconds)."""
     parts, prm = dam_break(a, a / n, threads=threads)
     s = Solver(parts, prm)
-    scale = np.sqrt(2 * G / a)
+    scale = np.sqrt(2 * GRAVITY / a)
     T = np.linspace(0.0, t_max, samples)
     Z = np.zeros_like(T)
     t0 = time.perf_counter()

@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fsiwave.analysis.reflection import separate_amplitudes
+from fsiwave.theory import dispersion_omega, group_speed
 from paddle_common import RESULTS, paddle_toml, run_text, write_rows
 
 DEPTH, WORK = 0.24, 1.6
@@ -66,10 +67,9 @@ FINE = Setting(dx=0.01, h_factor=2.0, alpha=0.002, amplitude=0.01, wavelengths=(
 
 def run_case(kind, wavelength, setting=COARSE):
     k = 2 * math.pi / wavelength
-    kh = k * DEPTH
-    omega = math.sqrt(9.81 * k * math.tanh(kh))
+    omega = float(dispersion_omega(k, DEPTH))
     period = 2 * math.pi / omega
-    cg = 0.5 * omega / k * (1 + 2 * kh / math.sinh(2 * kh))
+    cg = float(group_speed(k, DEPTH))
     spec = setting.absorber(kind, wavelength)
     # front to the absorber's far end and back to the farthest probe from the paddle, then two steady periods
     travel = (WORK + spec["absorber_length"] + (WORK + spec["absorber_length"] - PROBES[0])) / cg

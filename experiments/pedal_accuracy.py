@@ -25,7 +25,8 @@ import sys
 import numpy as np
 
 from fsiwave.analysis.harmonics import fit_last_periods
-from pedal_common import RESULTS, forced_and_free, free_wave_omega, run_case, tank_overrides, write_csv
+from fsiwave.theory import dispersion_omega
+from pedal_common import RESULTS, forced_and_free, run_case, tank_overrides, write_csv
 
 CASES = {0.05: (4, 6, 8), 0.10: (4, 8, 12), 0.15: (6, 9, 12)}
 FINE_CASES = {0.05: (12, 16), 0.10: (16, 24), 0.15: (18, 24)}
@@ -64,7 +65,7 @@ def case(h_factor, ratio, n, steepness=0.01, periods=PERIODS, fit=FIT, lattice="
     scene, result, wall = run_case(overrides)
     k, h = 2 * np.pi, ratio
     theory = result.theory_amplitude
-    forced, free, _ = forced_and_free(result.time, result.eta, result.omega, free_wave_omega(k, h),
+    forced, free, _ = forced_and_free(result.time, result.eta, result.omega, dispersion_omega(k, h),
                                       (periods - fit) * scene.period)
     # Column points above the trough see no fluid part of the time (NaN); only points wet throughout count.
     wet = np.all(np.isfinite(result.profile["vel"][:, :, 1]), axis=0)

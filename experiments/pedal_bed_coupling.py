@@ -34,13 +34,13 @@ def run(ratio, n, variant, lattice="material"):
     if variant == "vertical-bed":
         # The rest lattice at the steady start's own c0, placed in the wave of the vertical-only orbit.
         rest = build_scene(load_config(overrides=over + [f"sph.c0={scene.params.c0!r}"]))
-        resp = pedal_response(d.h, d.wavelength, d.omega, d.nu, 0j, d.y_b, 9.81)
+        resp = pedal_response(d.h, d.wavelength, d.omega, d.nu, 0j, d.y_b)
         particles = steady_wave_particles(rest.particles, resp, float(d.k), scene.config.tank.length, scene.params.c0)
         scene = dataclasses.replace(scene, particles=particles,
                                     driven=tuple(dataclasses.replace(g, x_b=0j) for g in scene.driven))
         theory = float(abs(resp.eta))
     elif variant == "free-slip":
-        theory = float(abs(pedal_response(d.h, d.wavelength, d.omega, 0.0, d.x_b, d.y_b, 9.81).eta))
+        theory = float(abs(pedal_response(d.h, d.wavelength, d.omega, 0.0, d.x_b, d.y_b).eta))
         scene = dataclasses.replace(scene, params=dataclasses.replace(scene.params, slip="free-slip"))
     else:
         theory = float(abs(d.response.eta))

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import csv
 import hashlib
-import math
 import os
 import pickle
 import time
@@ -118,11 +117,6 @@ def pyplot():
     import matplotlib.pyplot as plt
 
     return plt
-
-
-def free_wave_omega(k, h, g=9.81):
-    """Linear free-wave frequency √(g k tanh kh) (rad/s)."""
-    return math.sqrt(g * k * math.tanh(k * h))
 
 
 def forced_and_free(t, eta, omega, omega0_linear, t_start):

@@ -14,10 +14,10 @@ import math
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY
 from fsiwave.theory import dispersion_omega, inviscid_pedal_gain
 from pedal_common import RESULTS, pyplot, run_case, write_csv
 
-G = 9.81
 WAVELENGTH, DEPTH, DIAMETER, DX = 60.0, 6.0, 0.88, 1.0
 
 
@@ -29,7 +29,7 @@ def omega_bar_for_gain(gain, kh):
 def main():
     k = 2 * math.pi / WAVELENGTH
     kh = k * DEPTH
-    omega_deep = math.sqrt(G * k)
+    omega_deep = math.sqrt(GRAVITY * k)
     cases = {
         "deep-water ω̄ = 1": 1.0,
         "f = 0.8 Hz as printed": 2 * math.pi * 0.8 / omega_deep,
@@ -38,7 +38,7 @@ def main():
     rows = []
     print(f"λ = {WAVELENGTH} m: deep-water f = {omega_deep / 2 / math.pi:.4f} Hz; free wave at h = {DEPTH} m: "
           f"f = {float(dispersion_omega(k, DEPTH)) / 2 / math.pi:.4f} Hz; f = 0.8 Hz is the deep-water "
-          f"frequency of λ = {G / (2 * math.pi * 0.8 ** 2):.3f} m")
+          f"frequency of λ = {GRAVITY / (2 * math.pi * 0.8 ** 2):.3f} m")
     for name, omega_bar in cases.items():
         for bottom in ("segments", "continuous"):
             if bottom == "continuous" and name != "deep-water ω̄ = 1":

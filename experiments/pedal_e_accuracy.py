@@ -16,7 +16,8 @@ import sys
 
 import numpy as np
 
-from pedal_common import RESULTS, forced_and_free, free_wave_omega, pyplot, run_case, tank_overrides, write_csv
+from fsiwave.theory import dispersion_omega
+from pedal_common import RESULTS, forced_and_free, pyplot, run_case, tank_overrides, write_csv
 
 CASES = {0.05: (4, 5, 6), 0.10: (4, 6, 8), 0.15: (6, 9, 12)}
 
@@ -32,14 +33,14 @@ def main(only=None):
             level = result.diagnostics["mean_level"]
             err = result.mean_amplitude / result.theory_amplitude - 1
             k, h = 2 * np.pi, ratio
-            forced, free, omega0 = forced_and_free(result.time, result.eta, result.omega, free_wave_omega(k, h),
+            forced, free, omega0 = forced_and_free(result.time, result.eta, result.omega, dispersion_omega(k, h),
                                                    scene.config.wave.ramp_periods * scene.period)
             row = [ratio, n, round(1.0 / scene.config.sph.dx), scene.config.sph.dx, result.particles, result.steps,
                    result.theory_amplitude * 1e3, result.mean_amplitude * 1e3, 100 * err, 100 * result.probe_spread,
                    1e3 * (level[-1] - level[0]), 100 * (vol[-1] / vol[0] - 1), int(result.diagnostics["leaked"].max()),
                    scene.info["nu_effective"], float(np.mean(result.fit.residual)), bool(np.all(result.fit.steady)),
                    float(np.mean(forced)) * 1e3, 100 * (float(np.mean(forced)) / result.theory_amplitude - 1),
-                   float(np.mean(free)) * 1e3, omega0 / free_wave_omega(k, h), wall, result.particle_steps_per_second]
+                   float(np.mean(free)) * 1e3, omega0 / dispersion_omega(k, h), wall, result.particle_steps_per_second]
             rows.append(row)
             print(" ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row), flush=True)
     if only is not None:

@@ -45,6 +45,7 @@ import time
 import numpy as np
 
 from fsiwave.bodies.hullforms import box_mesh
+from fsiwave.constants import WATER_DENSITY
 from fsiwave.rao import RELAXED_MIN_WAVELENGTHS, hull_length, point_config, run_rao_point
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.body import scene_body
@@ -92,7 +93,7 @@ def scene_text(dx, width, periods, threads, alpha=0.01, slip="tank"):
     if not MESH.exists():
         MESH.parent.mkdir(parents=True, exist_ok=True)
         box_mesh(LENGTH, BREADTH, HEIGHT).export(MESH)
-    mass = 1000.0 * LENGTH * BREADTH * DRAFT
+    mass = WATER_DENSITY * LENGTH * BREADTH * DRAFT
     spring = mass * (2 * math.pi / SURGE_PERIOD) ** 2
     return SCENE.format(ramp=min(1.5, periods / 2), depth=DEPTH, width=width, dx=dx, threads=threads, periods=periods,
                         fit_periods=periods / 2, mesh=MESH.as_posix(), draft=DRAFT, cog=COG_ABOVE_KEEL,

@@ -221,9 +221,10 @@ def compare_with_reference(rows):
     SPH point: errors of |heave|/a and |pitch|/(ka) against the reference at the point's ω (pedal points
     against the deep-water incident wave, paddle points against the Airy wave), phase differences, the
     incident wave, and the cost of both runs of the point (particle-steps, wall seconds)."""
+    from fsiwave.constants import WATER_DENSITY
     from fsiwave.rao import reference_points
 
-    mass = 1000.0 * 0.3 * 0.08
+    mass = WATER_DENSITY * 0.3 * 0.08
     inputs = {"polygon": np.array([[0.15, -0.08], [0.15, 0.08], [-0.15, 0.08], [-0.15, -0.08]]), "mass": mass,
               "cog": np.array([0.0, -0.03]),
               "inertia_pitch": mass * (0.3 ** 2 + 0.16 ** 2) / 12 + mass * 0.03 ** 2, "dofs": ("heave", "pitch")}

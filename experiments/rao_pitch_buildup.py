@@ -97,6 +97,7 @@ def main():
     import os
 
     from fsiwave.analysis.harmonics import fit_harmonic
+    from fsiwave.constants import GRAVITY
     from fsiwave.theory.bem2d import section_rao
 
     os.chdir(HERE)
@@ -109,7 +110,7 @@ def main():
         inputs = body_inputs(str(mesh.relative_to(HERE)))
         for ratio in RATIOS:
             k = 2 * np.pi / (ratio * 0.3)
-            omega = float(np.sqrt(9.81 * k))  # deep-water incident wave (the pedal design)
+            omega = float(np.sqrt(GRAVITY * k))  # deep-water incident wave (the pedal design)
             ref = section_rao(inputs["polygon"], omega, 0.3, inputs["mass"], inputs["cog"], inputs["inertia_pitch"],
                               dofs=("heave", "pitch"), incident="deep")
             inertia = inputs["inertia_pitch"] + float(ref.added_mass[2, 2])

@@ -18,8 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
+from fsiwave.constants import GRAVITY, WATER_DENSITY
+
 RESULTS = Path(__file__).resolve().parent / "results"
-MASS = 1000.0 * 0.3 * 0.08
+MASS = WATER_DENSITY * 0.3 * 0.08
 COG_Y = -0.03
 INERTIA = MASS * (0.3 ** 2 + 0.16 ** 2) / 12 + MASS * 0.03 ** 2
 OMEGAS = {3.5: 7.661, 4.0: 7.16, 4.5: 6.757}
@@ -50,7 +52,7 @@ def main():
         f = forced(omega)
         ref = section_rao(rectangle(0.3, 0.08), omega, 0.3, MASS, (0.0, COG_Y), INERTIA, dofs=("heave", "pitch"),
                           incident="deep")
-        k = omega ** 2 / 9.81
+        k = omega ** 2 / GRAVITY
         f5 = complex(np.asarray(ref.exciting_force)[2])
         stiffness = float(ref.stiffness[2, 2])
         check = pitch_rao(f5, k, omega, stiffness, f["bem_A55"], f["bem_B55"])

@@ -24,13 +24,14 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from pedal_common import RESULTS, tank_overrides, write_csv
+from fsiwave.constants import GRAVITY as G
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.pedal import steady_wave_particles
 from fsiwave.simulation import Simulation
 from fsiwave.sph import sound_speed
 from fsiwave.theory import airy, dispersion_omega, viscous_free_wave_omega
 
-G, WAVELENGTH, AMPLITUDE, PERIODS = 9.81, 1.0, 0.005, 3.0
+WAVELENGTH, AMPLITUDE, PERIODS = 1.0, 0.005, 3.0
 HEADER = ["h_over_lambda", "h_over_dx", "dx_m", "particles", "steps", "omega_sph", "omega_linear",
           "omega_viscous", "omega_error_pct", "gamma_sph", "gamma_viscous", "gamma_lamb", "gamma_ratio",
           "amplitude_start_mm", "nu_effective_m2s", "c0_ms", "wall_s"]

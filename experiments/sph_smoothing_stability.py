@@ -26,11 +26,12 @@ import pathlib
 import numpy as np
 from scipy.spatial import cKDTree
 
+from fsiwave.constants import GRAVITY as G, WATER_DENSITY as RHO0
 from fsiwave.errors import SimulationError
 from fsiwave.sph import FLUID, MOVING, WALL, Particles, Solver, SPHParams, fluid_block, sound_speed, wall_block
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
-G, RHO0, DX = 9.81, 1000.0, 0.02
+DX = 0.02
 
 
 class RampedOrbit:

@@ -18,9 +18,9 @@ import time
 import numpy as np
 
 from fsiwave.analysis.theory_plots import orbit_figure, velocity_profile_figure
+from fsiwave.constants import GRAVITY as G
 from fsiwave.theory import airy_deep, pedal_dimensional, pedal_response
 
-G = 9.81
 H = 1.0
 THETAS = (1e-2, 1e-1, 1.0)
 LAMBDAS = tuple(float(n) for n in range(2, 11))
