@@ -7,6 +7,9 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
 - ``box``: the 0.3 m box barge (draft 0.08 m, G 0.05 m above the keel, heave and pitch free) released
   level in the same still tank for 20 s: its heave against its draft (target < 1 %) and its pitch (target
   < 0.2°) after the first second.
+- ``still3d``, ``box3d``: the same in a periodic 3D tank 0.64 m long, 0.48 m across and 0.32 m deep, at
+  dx = 32 and 20 mm, the box 0.32 x 0.2 x 0.2 m at draft 0.1 m (3 and 5 spacings over it), G 0.06 m above the
+  keel, heave, roll and pitch free.
 - ``pedal``: the pedal tank (λ = 1 m, 2a/λ = 0.042, 8 periods fitted over the last 6) at h/λ = 0.1 (12 / 17 /
   24 particles over the depth) and 0.15 (18 / 24 / 36), ten particles per wave height at the finest: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
 - ``piston``: a piston tank at kh ≈ 1.5 (λ = 1 m, h ≈ 0.24 m, H/λ = 0.05, damping beach one wavelength long,
@@ -20,7 +23,7 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
   across its heave peak, against bem2d, at dx = 20 mm (``--dx`` for others).
 
 Usage: ``python experiments/defaults/run.py CASE [CASE ...] [--smoke] [--out DIR]`` (CASE: still, box,
-pedal, piston, rao, third, or all); ``--smoke`` runs each case at one coarse spacing for a few periods (a
+still3d, box3d, pedal, piston, rao, third, or all); ``--smoke`` runs each case at one coarse spacing for a few periods (a
 check that the study runs, not a result). Writes ``DIR/<case>.json`` (default: ``results/`` beside this
 file; ``<case>_smoke.json`` in smoke mode), one entry per spacing or point, each with its provenance
 (version, commit, machine, the resolved configuration); the RAO cases' sweep folders go under
@@ -47,6 +50,7 @@ from fsiwave.theory import dispersion_k
 
 HERE = Path(__file__).resolve().parent
 BOX = HERE.parent / "hulls_rao" / "box_030.stl"
+BOX_3D = HERE.parent / "hulls_rao" / "box_3d_032.stl"  # 0.32 m long, 0.2 m across, 0.2 m high
 
 
 def _run(text: str):
@@ -67,33 +71,64 @@ def _cost(scene, result, wall) -> dict:
             "settle": {k: v for k, v in scene.info.items() if k.startswith("settle")}}
 
 
-def _still_tank(dx: float, seconds: float, body: str = "") -> str:
-    periods = seconds / (2 * math.pi / math.sqrt(GRAVITY * 2 * math.pi))
-    return f"""
-[tank]
-depth = 0.2
-length = 1.0
-[wave]
-wavelength = 1.0
-amplitude = 0.0
+STILL_2D = "[tank]\ndepth = 0.2\nlength = 1.0\n[wave]\nwavelength = 1.0\namplitude = 0.0\n"
+"""The 2D still tank: 0.2 m deep, 1 m long (periodic)."""
+STILL_3D = ('[tank]\ndim = 3\ndepth = 0.32\nlength = 0.64\nwidth = 0.48\nsides = "periodic"\n'
+            "[wave]\nwavelength = 0.64\namplitude = 0.0\n")
+"""The 3D still tank: 0.64 m long, 0.48 m across (both periodic), 0.32 m deep: whole spacings at 32, 20 and 16
+mm, and three neighbour cells across at 32 mm."""
+
+
+def _still_tank(dx: float, seconds: float, body: str = "", tank: str = STILL_2D, smoke: bool = False) -> str:
+    """The still ``tank`` (STILL_2D or STILL_3D) at spacing ``dx`` (m) for ``seconds``, with the ``[body]`` text
+    ``body``; ``smoke``: unsettled and unramped, so that a second and a half of a 3D tank runs."""
+    wavelength = float(tank.split("wavelength = ")[1].split()[0])
+    periods = seconds / (2 * math.pi / math.sqrt(GRAVITY * 2 * math.pi / wavelength))
+    smoke_wave, smoke_sph = ("ramp_periods = 0\n", "settle = false\n") if smoke else ("", "")
+    return f"""{tank}{smoke_wave}
 [sph]
 dx = {dx}
+{smoke_sph}
 [run]
 periods = {periods:.6g}
 [output]
-probes_x = [0.25]
+probes_x = [{wavelength / 4:g}]
 fit_periods = 1.0
 {body}"""
 
 
-def still(smoke: bool, out: Path):
-    for dx in ((0.05,) if smoke else (0.02, 0.01)):
-        scene, result, _, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0))
+def _still_rows(text_of, spacings):
+    for dx in spacings:
+        scene, result, _, wall = _run(text_of(dx))
         t, diag = result.time, result.diagnostics
         late = t > 1.0
         level = diag["mean_level"]
         yield ({"dx": dx, "max_speed_over_sqrt_g_dx": float(np.max(diag["max_speed"][late]) / math.sqrt(GRAVITY * dx)),
                 "level_drift_over_dx": float(np.max(np.abs(level - level[0])) / dx),
+                **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+
+
+def still(smoke: bool, out: Path):
+    yield from _still_rows(lambda dx: _still_tank(dx, 4.0 if smoke else 20.0), (0.05,) if smoke else (0.02, 0.01))
+
+
+def still3d(smoke: bool, out: Path):
+    yield from _still_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, tank=STILL_3D, smoke=smoke),
+                           (0.032,) if smoke else (0.032, 0.02))
+
+
+def _released_rows(text_of, spacings, draft):
+    """Rows of a box released level at its ``draft`` (m) in the still tank ``text_of(dx)``."""
+    for dx in spacings:
+        scene, result, sim, wall = _run(text_of(dx))
+        rec = sim.solver.driven[-1].recorder.arrays()
+        t, motion = rec["time"], rec["motion"]
+        late = t > 1.0
+        # motion columns: x, y, z (m), roll, pitch, yaw (rad); pitch turns about z in 2D and 3D alike
+        yield ({"dx": dx, "draft_over_dx": draft / dx,
+                "heave_over_draft": float(np.max(np.abs(motion[late, 1] - motion[0, 1])) / draft),
+                "pitch_deg": float(np.degrees(np.max(np.abs(motion[late, 4])))),
+                "roll_deg": float(np.degrees(np.max(np.abs(motion[late, 3])))),
                 **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
@@ -104,15 +139,20 @@ draft = 0.08
 cog = [0.0, 0.05]
 x = 0.5
 """
-    for dx in ((0.04,) if smoke else (0.02, 0.01)):
-        scene, result, sim, wall = _run(_still_tank(dx, 4.0 if smoke else 20.0, body))
-        rec = sim.solver.driven[-1].recorder.arrays()
-        t, motion = rec["time"], rec["motion"]
-        late = t > 1.0
-        yield ({"dx": dx, "draft_over_dx": 0.08 / dx,
-                "heave_over_draft": float(np.max(np.abs(motion[late, 1] - motion[0, 1])) / 0.08),
-                "pitch_deg": float(np.degrees(np.max(np.abs(motion[late, 4])))),
-                **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+    yield from _released_rows(lambda dx: _still_tank(dx, 4.0 if smoke else 20.0, body),
+                              (0.04,) if smoke else (0.02, 0.01), 0.08)
+
+
+def box3d(smoke: bool, out: Path):
+    body = f"""[body]
+mesh = "{BOX_3D.as_posix()}"
+draft = 0.1
+cog = [0.0, 0.06, 0.0]
+x = 0.32
+dofs = ["heave", "roll", "pitch"]
+"""
+    yield from _released_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, body, STILL_3D, smoke),
+                              (0.032,) if smoke else (0.032, 0.02), 0.1)
 
 
 def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
@@ -230,7 +270,8 @@ def third(smoke: bool, out: Path):
         yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
-CASES = {"still": still, "box": box, "pedal": pedal, "piston": piston, "rao": rao, "third": third}
+CASES = {"still": still, "box": box, "still3d": still3d, "box3d": box3d, "pedal": pedal, "piston": piston,
+         "rao": rao, "third": third}
 
 
 def _identity(row) -> tuple:
