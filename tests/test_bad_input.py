@@ -61,7 +61,9 @@ BODY = ("body.draft=0.05", "body.x=1.0")
 SCENE_FILES = {
     "types.toml": "[tank]\ndepth = 'deep'\n",
     "negative.toml": "[tank]\ndepth = -0.2\n",
-    "zero_dx.toml": "[sph]\ndx = 0\n",
+    "negative_dx.toml": "[sph]\ndx = -0.01\n",
+    # no spacing near λ/160 divides both the depth and the periodic length 0.7071 m into whole spacings
+    "indivisible.toml": "[tank]\nlength = 0.7071\n[wave]\nwavelength = 0.7071\n[output]\nprobes_x = [0.1]\n",
     "unknown.toml": "[tank]\ncolour = 'red'\n",
     "section.toml": "[tanks]\ndepth = 0.2\n",
     "broken.toml": "[tank\ndepth = 0.2\n",
@@ -73,7 +75,10 @@ CLI_CASES = [
     # config files
     CliCase("config file", "a string for a number", _tank_file("types.toml"), "tank.depth: expected a number"),
     CliCase("config file", "a negative size", _tank_file("negative.toml"), "tank.depth: must be > 0, got -0.2"),
-    CliCase("config file", "a zero particle spacing", _tank_file("zero_dx.toml"), "sph.dx: must be > 0, got 0"),
+    CliCase("config file", "a negative particle spacing", _tank_file("negative_dx.toml"),
+            "sph.dx: must be > 0, got -0.01"),
+    CliCase("config file", "no spacing given, and none fits the tank", _tank_file("indivisible.toml"),
+            "sph.dx: not given, and no spacing"),
     CliCase("config file", "an unknown key", _tank_file("unknown.toml"), "tank.colour: unknown key"),
     CliCase("config file", "an unknown section", _tank_file("section.toml"), "tanks: unknown section"),
     CliCase("config file", "a file that is not TOML", _tank_file("broken.toml"), "broken.toml: invalid TOML"),

@@ -10,9 +10,17 @@ from fsiwave.scenes.config import (Config, SECTIONS, apply_overrides, dump_toml,
                                    validate)
 
 
+def _defaults_with_derived_spacing() -> Config:
+    """The defaults as loading resolves them: the spacing, not given, derived from the scene."""
+    from fsiwave.scenes.resolution import derived_spacing
+
+    return dataclasses.replace(Config(), sph=dataclasses.replace(Config().sph, dx=derived_spacing(Config()).dx))
+
+
 def test_defaults_are_valid_and_documented():
     config = load_config()
-    assert config == Config()
+    assert Config().sph.dx == 0.0 and config.sph.dx > 0  # not given: derived
+    assert config == _defaults_with_derived_spacing()
     assert validate(config) is config
     for section in SECTIONS:
         for f in dataclasses.fields(getattr(config, section)):
@@ -22,7 +30,7 @@ def test_defaults_are_valid_and_documented():
 def test_empty_file_gives_defaults(tmp_path):
     path = tmp_path / "empty.toml"
     path.write_text("")
-    assert load_config(path) == Config()
+    assert load_config(path) == _defaults_with_derived_spacing()
 
 
 def test_file_maps_key_for_key(tmp_path):
@@ -79,7 +87,7 @@ def test_wrong_types_rejected(assignment, message):
 @pytest.mark.parametrize("assignment, message", [
     ("wave.wavelength=-1", "wave.wavelength: must be > 0, got -1"),
     ("tank.depth=0", "tank.depth: must be > 0, got 0"),
-    ("sph.dx=0", "sph.dx: must be > 0"),
+    ("sph.dx=-0.01", "sph.dx: must be > 0"),
     ("sph.alpha=-0.1", "sph.alpha: must be >= 0"),
     ("sph.cfl=1.5", "sph.cfl: must be <= 1"),
     ("sph.h_factor=4", "sph.h_factor: must be <= 3"),
@@ -105,7 +113,7 @@ def test_bad_values_rejected(assignment, message):
     (["sph.dx=0.07"], "tank.depth: must be >= 4 sph.dx"),
     (["sph.dx=0.003"], "tank.depth: must be an integer number of spacings"),
     (["sph.dx=0.03", "tank.depth=0.21"], "sph.dx: the periodic length"),
-    (["tank.dim=3", "tank.width=0.105"], "tank.width: must be an integer number of spacings"),
+    (["sph.dx=0.01", "tank.dim=3", "tank.width=0.105"], "tank.width: must be an integer number of spacings"),
     (["output.probes_x=[0.5, 2.5]"], r"output.probes_x\[1\]: probe at x = 2.5 m is outside the tank"),
     (["output.probes_x=[-0.1]"], r"output.probes_x\[0\]"),
     (["output.probes_x=[]"], "output.probes_x: at least one probe"),

@@ -48,7 +48,7 @@ def test_bad_output_suffix_exits_2(tmp_path, capsys):
 
 
 def test_exit_code_2_from_a_fresh_process(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "fsiwave.cli", "tank", "--set", "sph.dx=0", "--out",
+    proc = subprocess.run([sys.executable, "-m", "fsiwave.cli", "tank", "--set", "sph.dx=-0.01", "--out",
                            str(tmp_path / "run.h5")], capture_output=True, text=True)
     assert proc.returncode == 2
     assert "sph.dx: must be > 0" in proc.stderr

@@ -54,6 +54,20 @@ class Scene:
         """Number of fluid particles."""
         return int(np.count_nonzero(self.particles.kind == FLUID))
 
+    def derived_spacing(self):
+        """The :class:`~fsiwave.scenes.resolution.Spacing` the scene's ``sph.dx`` came from when it was derived
+        (not given), else None."""
+        import dataclasses
+
+        from fsiwave.scenes.resolution import derived_spacing
+
+        c = self.config
+        try:
+            spacing = derived_spacing(dataclasses.replace(c, sph=dataclasses.replace(c.sph, dx=0.0)))
+        except ValueError:
+            return None
+        return spacing if spacing.dx == c.sph.dx else None
+
     def summary(self) -> str:
         """One line describing the scene (kind, size, particles, drive)."""
         c = self.config
@@ -61,6 +75,9 @@ class Scene:
                 f"λ = {c.wave.wavelength:g} m, T = {self.period:.4g} s, dx = {c.sph.dx:g} m, "
                 f"h_sml = {c.sph.h_factor:g} dx, α = {c.sph.alpha:g}, {self.particles.n} particles ({self.n_fluid} fluid), "
                 f"start {c.start}" + (" (auto)" if c.wave.start == "auto" and c.start != "rest" else ""))
+        spacing = self.derived_spacing()
+        if spacing is not None:
+            line += f"; dx {spacing.describe()}"
         if "settle_time" in self.info:
             how = "loaded from the cache" if self.info.get("settle_cached") else \
                 f"{self.info['settle_time']:.3g} s, {self.info['settle_steps']} steps"

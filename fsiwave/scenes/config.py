@@ -124,7 +124,8 @@ class WaveConfig:
 class SPHConfig:
     """``[sph]``: discretisation and numerical parameters of the SPH solver."""
 
-    dx: float = _key(0.01, "initial particle spacing (m)")
+    dx: float = _key(0.0, "initial particle spacing (m); 0 = derived from the scene's wavelength, depth and draft "
+                     "(fsiwave.scenes.resolution; the run summary says what was chosen)")
     h_factor: float = _key(SPHParams.h_factor, "smoothing length h / dx")
     kernel: str = _key(SPHParams.kernel, "smoothing kernel: wendland (C2) or cubic (B-spline)", choices=KERNELS)
     alpha: float = _key(SPHParams.alpha, "artificial viscosity coefficient α (acts like ν = α h c0 / 8 in 2D, /10 in 3D)")
@@ -461,15 +462,31 @@ def _choices(config: Config):
                 raise ConfigError(f"{section}.{f.name}: must be one of {allowed}, got {value!r}")
 
 
+def _with_spacing(config: Config, sweep_base: bool) -> Config:
+    """``config`` with ``sph.dx`` derived from the scene where it is 0 (not given)."""
+    if config.sph.dx != 0.0 or not (config.tank.depth > 0 and config.wave.wavelength > 0):
+        return config  # a given spacing, or sizes that the checks below refuse by name
+    from fsiwave.scenes.resolution import derived_spacing
+
+    try:
+        spacing = derived_spacing(config, sweep_base)
+    except ValueError as exc:
+        raise ConfigError(f"sph.dx: not given, and {exc}; give sph.dx") from None
+    return dataclasses.replace(config, sph=dataclasses.replace(config.sph, dx=spacing.dx))
+
+
 def validate(config: Config, sweep_base: bool = False) -> Config:
     """Check every value and every cross-key rule of a scene; return it unchanged or raise ConfigError.
 
-    This is the one place where the rules live (they are listed in ``docs/tank.md``). ``sweep_base``:
+    This is the one place where the rules live (they are listed in ``docs/tank.md``). A spacing not given
+    (``sph.dx = 0``) is derived first (:func:`fsiwave.scenes.resolution.derived_spacing`): the config
+    returned then holds it. ``sweep_base``:
     the scene is the base of an RAO sweep, whose every point sets its own tank kind and length, wave,
     body position, probes and run length (``fsiwave.commands.rao.point_config``); the rules that tie
     those keys together are then left to each point's own validation, and the rest are checked here.
     """
     _choices(config)
+    config = _with_spacing(config, sweep_base)
     tank, wave, sph, run, out = config.tank, config.wave, config.sph, config.run, config.output
     _positive(config, "tank.depth", "tank.length", "wave.wavelength", "wave.segments",
               "sph.dx", "sph.h_factor", "sph.cfl", "run.periods", "output.fit_periods",
