@@ -114,7 +114,7 @@ def still(smoke: bool, out: Path):
 
 def still3d(smoke: bool, out: Path):
     yield from _still_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, tank=STILL_3D, smoke=smoke),
-                           (0.032,) if smoke else (0.032, 0.02))
+                           (0.032,) if smoke else _spacings((0.032, 0.02)))
 
 
 def _released_rows(text_of, spacings, draft):
@@ -152,7 +152,7 @@ x = 0.32
 dofs = ["heave", "roll", "pitch"]
 """
     yield from _released_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, body, STILL_3D, smoke),
-                              (0.032,) if smoke else (0.032, 0.02), 0.1)
+                              (0.032,) if smoke else _spacings((0.032, 0.02)), 0.1)
 
 
 def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
