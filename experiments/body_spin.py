@@ -6,7 +6,7 @@ Circle radius R = 0.1 m, centre on the still water line, forced in pitch (rotati
 flow (and a perfect free-slip wall) gives no flow and no moment at all; whatever moment the SPH fluid puts on
 the cylinder is the wall treatment's tangential friction. The moment about the centre is fitted over
 periods 2–N as M = (ω² A θ₀) sin ωt − (B ω θ₀) cos ωt, reported as the "added inertia" A (kg·m) and
-"damping" B (kg·m²/s, per m) beside the RAO box's excess pitch damping (+0.16 kg·m²/s, docs/rao.md).
+"damping" B (kg·m²/s, per m) beside the RAO box's excess pitch damping (+0.16 kg·m²/s, docs/archive/rao_measurements.md).
 Usage: ``python experiments/body_spin.py [--slip no-slip] [--alpha A] [--periods N]``.
 """
 

@@ -4,7 +4,7 @@ reference: which part of the RAO gap is the excitation?
 The box (0.3 m long, 0.16 m high, draft 0.08 m, water 0.3 m deep, dx = 0.02 m, h = 2 dx, ka = 0.047) is
 held fixed (``body.dofs = []``) at λ/L = 3, 4, 5 in the same pedal tank as the RAO points (relaxation
 zone, steady start; free-slip hull, α = 0.002, where the forced-heave radiation coefficients are within
-3 % of bem2d, docs/rao.md). The vertical force and the pitch moment about G are fitted at ω over the
+3 % of bem2d, docs/archive/rao_measurements.md). The vertical force and the pitch moment about G are fitted at ω over the
 RAO window and divided by the incident amplitude measured without the body; reference:
 ``fsiwave.theory.bem2d.section_rao(...).exciting_force`` (direct diffraction, deep-water incident wave).
 

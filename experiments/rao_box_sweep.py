@@ -93,7 +93,7 @@ VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep_calibrated"] = \
     VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep"][:-1] + ["sweep.calibrate=true"] + \
     VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed"][-1:]
 # The whole sweep at a quarter of the first steepness (ka = 0.012), 12 periods fitted over 6: the heave
-# deficit at ka = 0.024 grows with the motion (docs/rao.md), so the smallest steepness is its linear limit.
+# deficit at ka = 0.024 grows with the motion (docs/archive/rao_measurements.md), so the smallest steepness is its linear limit.
 VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"] = [
     "sweep.steepness=0.00375" if o.startswith("sweep.steepness") else o
     for o in VARIANTS["h2_freeslip_alpha002_L4_ka024_fixedbed_longsweep"]]
@@ -101,7 +101,7 @@ VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep_calibrated"] = \
     VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][:-1] + ["sweep.calibrate=true"] + \
     VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][-1:]
 # The ka = 0.012 sweep over 24 periods fitted over the last 12 (the resonances first): round the pitch
-# resonance the response is still changing in a 12-period run's last 6 periods (docs/rao.md).
+# resonance the response is still changing in a 12-period run's last 6 periods (docs/archive/rao_measurements.md).
 VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_sweep24"] = [
     o for o in VARIANTS["h2_freeslip_alpha002_L4_ka012_fixedbed_longsweep"][:-1] if o not in LONG_WINDOW] + [
     "sweep.run_periods=24", "sweep.fit_periods=12", "sweep.wavelengths=[1.05, 1.2, 1.35, 0.75, 0.9, 1.5, 1.65, 1.8]"]

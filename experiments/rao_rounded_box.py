@@ -6,7 +6,7 @@ water 0.3 m deep, dx = 0.02 m, h = 2 dx, ka = 0.047, free-slip hull in the no-sl
 bilge corners rounded to a radius of ``--radius`` (default 0.04 m, half the draft), pedal points at
 λ/L = 3, 4, 5 (``fsiwave rao``; mass solved from the draft, inertia from the mesh), against the 2D linear
 reference of the same rounded section. Potential flow has no separation, so if the sharp box's shortfall
-(docs/rao.md) were separation at its corners, the rounded hull would come closer to its reference.
+(docs/archive/rao_measurements.md) were separation at its corners, the rounded hull would come closer to its reference.
 
 Writes ``results/rao_rounded_box_r<radius mm>/`` (the sweep) and ``results/rao_rounded_box_r<mm>_table.md``.
 Run: ``cd experiments && python rao_rounded_box.py [--radius 0.04] [--best | --long | --resonance [--periods N] [--wavelengths A,B]] [--calibrated] [--dx DX] [--method pedal|paddle|both] [--gap G] [--workers N]``
@@ -31,7 +31,7 @@ HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 BEST = ["--set", "sph.alpha=0.002", "--set", "tank.length=4.0", "--set", "sweep.steepness=0.0075",
         "--set", "sweep.wavelengths=[0.9, 1.05, 1.2]"]
-"""``--best``: the sharp box's best setting (docs/rao.md: α 0.002, pedal tank of at least 4 m, ka 0.024, fixed
+"""``--best``: the sharp box's best setting (docs/archive/rao_measurements.md: α 0.002, pedal tank of at least 4 m, ka 0.024, fixed
 bed lattice) at λ/L = 3, 3.5, 4 (names end ``_best``)."""
 LONG = ["--set", "sph.alpha=0.002", "--set", "tank.length=4.0", "--set", "sweep.steepness=0.00375",
         "--set", "sweep.run_periods=12", "--set", "sweep.fit_periods=6",

@@ -44,13 +44,14 @@ RELAXATION_RATE = 3.0
 RELAXED_MIN_WAVELENGTHS = 3
 """Fewest wavelengths of a pedal RAO tank with a relaxation zone: the zone, the tank less the hull and one
 wavelength around it, is then at least a wavelength wide for hulls up to λ long. Measured on the 0.3 m box
-(docs/rao.md): a zone of 0.75 λ returns enough of the scattered wave to put the heave exciting force
-18 % low, one of 1.8–2.75 λ gets it within 5 %."""
+(docs/archive/rao_measurements.md): a zone of 0.75 λ returns enough of the scattered wave to put the heave
+exciting force 18 % low, one of 1.8–2.75 λ gets it within 5 %."""
 
 
 RELAXATION_MIN_WIDTH = 1.8
-"""Narrowest relaxation zone of a pedal RAO tank, in wavelengths. Measured on the 0.3 m box (docs/rao.md): the
-heave exciting force is 18 % low with a zone 0.75 λ wide and within 5 % with one 1.8-2.75 λ wide."""
+"""Narrowest relaxation zone of a pedal RAO tank, in wavelengths. Measured on the 0.3 m box
+(docs/archive/rao_measurements.md): the heave exciting force is 18 % low with a zone 0.75 λ wide and within
+5 % with one 1.8-2.75 λ wide."""
 
 
 def relaxed_wavelengths(wavelength: float, body_length: float, gap: float) -> int:
@@ -168,8 +169,8 @@ def relaxation_half_width(length: float, half_body: float, wavelength: float, ga
 def warn_if_narrow_zone(length: float, half_width: float, wavelength: float) -> bool:
     """Warn (and return True) when a pedal RAO tank of ``length`` (m) leaves a relaxation zone of
     ``half_width`` (m) narrower in all than one ``wavelength`` (m): measured on the 0.3 m box
-    (docs/rao.md), such a zone (0.75 λ) returns enough of the body's scattered wave to put the heave
-    exciting force 18 % low, while one 2.75 λ wide gets it within 5 %."""
+    (docs/archive/rao_measurements.md), such a zone (0.75 λ) returns enough of the body's scattered wave to put
+    the heave exciting force 18 % low, while one 2.75 λ wide gets it within 5 %."""
     if 2.0 * half_width >= wavelength:
         return False
     warnings.warn(f"tank.length: the pedal tank of {length:.4g} m leaves a relaxation zone {2 * half_width:.3g} m "

@@ -35,7 +35,8 @@ def reference_points(inputs: dict, omegas, depth: float, incident: str, method: 
         extent = np.ptp(mesh.vertices, axis=0)
         shortest = 2 * np.pi / float(dispersion_k(float(np.max(omegas)), depth, GRAVITY))
         # Panels a third of the smallest wetted extent: hull_rao's default, a sixth, takes four times the
-        # panels and ten times as long for RAOs within 2.6 % of these on the 0.3 m box (docs/rao.md).
+        # panels and ten times as long for RAOs within 2.6 % of these on the 0.3 m box
+        # (docs/archive/rao_measurements.md).
         panel = min(min(extent[0], extent[2], -float(mesh.bounds[0, 1])) / 3.0, shortest / 10.0)
         res = hull_rao(mesh, omegas, depth, inputs["mass"], inputs["cog"], inputs["inertia"],
                        dofs=inputs["dofs"], springs=inputs["springs"], panel_size=panel)
