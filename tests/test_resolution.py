@@ -26,6 +26,7 @@ def test_a_derived_spacing_meets_every_rule_and_fills_the_tank_with_whole_spacin
 
 
 def test_a_given_spacing_wins_and_the_summary_says_when_one_was_derived():
+    # settle = false: the test reads the configuration and the summary, not the settled fluid
     given = load_config(text=PEDAL.format(L=1.0, lam=1.0) + "[sph]\ndx = 0.02\nsettle = false\n")
     assert given.sph.dx == 0.02
     assert "derived" not in build_scene(given).summary()

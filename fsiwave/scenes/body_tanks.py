@@ -10,6 +10,8 @@ on the lattice (no settling stage). Advance one with :func:`fsiwave.simulation.r
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from fsiwave.bodies import body_from_config, outside_body
@@ -86,8 +88,6 @@ def submerged_tank(polygon, centre, dx: float, length: float, depth: float, alph
 
 def _with_bed(params: SPHParams, depth: float, layers: int, dx: float) -> SPHParams:
     """``params`` with the solver box's floor one spacing below the ``layers`` rows of bed wall."""
-    import dataclasses
-
     return dataclasses.replace(params, domain_min=(0.0, -depth - (layers + 1) * dx))
 
 
