@@ -13,17 +13,18 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
 - ``pedal``: the pedal tank (λ = 1 m, 2a/λ = 0.042, 8 periods fitted over the last 6) at h/λ = 0.1 (12 / 17 /
   24 particles over the depth) and 0.15 (18 / 24 / 36), ten particles per wave height at the finest: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
 - ``piston``: a piston tank at kh ≈ 1.5 (λ = 1 m, h ≈ 0.24 m, H/λ = 0.05, damping beach one wavelength long,
-  dx = 14 and 10 mm): the
-  incident wave at 1-2 λ from the paddle, separated from the reflected one over eight probes, against
-  Biésel (target 3 %).
+  dx = 14 and 10 mm): the incident wave at 1-2 λ from the paddle, separated from the reflected one over nine
+  probes, against Biésel (target 3 %).
+- ``paddle``: the same tank with a piston or a flap (``--paddle piston,flap``) at each depth ``--kh`` (default
+  0.7, 1.5, 3) and steepness ``--steepness`` (H/λ, default 0.05), at dx = 10 mm unless ``--dx`` is given.
 - ``rao``: the rounded-bilge box's pedal RAO point at λ/L = 3.5 (near its heave peak) against bem2d, at
   dx = 20 and 15 mm (``--dx A,B`` for others; a rerun replaces only the rows it measures).
 - ``third``: a hull the scheme was not tuned on (``rao_third_hull.toml``: a barge of beam / draft 6, its
   centre of gravity at the waterline, surge free on no spring), pedal RAO points at three wavelengths
   across its heave peak, against bem2d, at dx = 20 mm (``--dx`` for others).
 
-Usage: ``python experiments/defaults/run.py CASE [CASE ...] [--smoke] [--out DIR]`` (CASE: still, box,
-still3d, box3d, pedal, piston, rao, third, or all); ``--smoke`` runs each case at one coarse spacing for a few periods (a
+Usage: ``python experiments/defaults/run.py CASE [CASE ...] [--smoke] [--out DIR] [--dx A,B]`` (CASE: still,
+box, still3d, box3d, pedal, piston, paddle, rao, third, or all; ``--help`` lists every option); ``--smoke`` runs each case at one coarse spacing for a few periods (a
 check that the study runs, not a result). Writes ``DIR/<case>.json`` (default: ``results/`` beside this
 file; ``<case>_smoke.json`` in smoke mode), one entry per spacing or point, each with its provenance
 (version, commit, machine, the resolved configuration); the RAO cases' sweep folders go under
@@ -32,7 +33,7 @@ file; ``<case>_smoke.json`` in smoke mode), one entry per spacing or point, each
 
 from __future__ import annotations
 
-import json
+import argparse
 import math
 import sys
 import time
@@ -46,6 +47,7 @@ from fsiwave.io.provenance import provenance
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.config import dump_toml
 from fsiwave.simulation import Simulation
+from fsiwave.studies import runner
 from fsiwave.theory import dispersion_k
 
 HERE = Path(__file__).resolve().parent
@@ -108,13 +110,14 @@ def _still_rows(text_of, spacings):
                 **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
-def still(smoke: bool, out: Path):
-    yield from _still_rows(lambda dx: _still_tank(dx, 4.0 if smoke else 20.0), (0.05,) if smoke else (0.02, 0.01))
+def still(args):
+    yield from _still_rows(lambda dx: _still_tank(dx, 4.0 if args.smoke else 20.0),
+                           (0.05,) if args.smoke else args.dx or (0.02, 0.01))
 
 
-def still3d(smoke: bool, out: Path):
-    yield from _still_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, tank=STILL_3D, smoke=smoke),
-                           (0.032,) if smoke else _spacings((0.032, 0.02)))
+def still3d(args):
+    yield from _still_rows(lambda dx: _still_tank(dx, 1.5 if args.smoke else 20.0, tank=STILL_3D, smoke=args.smoke),
+                           (0.032,) if args.smoke else args.dx or (0.032, 0.02))
 
 
 def _released_rows(text_of, spacings, draft):
@@ -132,18 +135,18 @@ def _released_rows(text_of, spacings, draft):
                 **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
 
 
-def box(smoke: bool, out: Path):
+def box(args):
     body = f"""[body]
 mesh = "{BOX.as_posix()}"
 draft = 0.08
 cog = [0.0, 0.05]
 x = 0.5
 """
-    yield from _released_rows(lambda dx: _still_tank(dx, 4.0 if smoke else 20.0, body),
-                              (0.04,) if smoke else (0.02, 0.01), 0.08)
+    yield from _released_rows(lambda dx: _still_tank(dx, 4.0 if args.smoke else 20.0, body),
+                              (0.04,) if args.smoke else args.dx or (0.02, 0.01), 0.08)
 
 
-def box3d(smoke: bool, out: Path):
+def box3d(args):
     body = f"""[body]
 mesh = "{BOX_3D.as_posix()}"
 draft = 0.1
@@ -151,8 +154,8 @@ cog = [0.0, 0.06, 0.0]
 x = 0.32
 dofs = ["heave", "roll", "pitch"]
 """
-    yield from _released_rows(lambda dx: _still_tank(dx, 1.5 if smoke else 20.0, body, STILL_3D, smoke),
-                              (0.032,) if smoke else _spacings((0.032, 0.02)), 0.1)
+    yield from _released_rows(lambda dx: _still_tank(dx, 1.5 if args.smoke else 20.0, body, STILL_3D, args.smoke),
+                              (0.032,) if args.smoke else args.dx or (0.032, 0.02), 0.1)
 
 
 def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
@@ -173,13 +176,13 @@ fit_periods = {fit}
 """
 
 
-def pedal(smoke: bool, out: Path):
+def pedal(args):
     amplitude = 0.021  # 2a/λ = 0.042: ten particles per wave height at 24 and 36 particles over the depth
     # particles over the depth: a whole number of spacings over the depth and over the 1 m tank
     for ratio, resolutions in ((0.1, (12, 17, 24)), (0.15, (18, 24, 36))):
-        for n in (resolutions[:1] if smoke else resolutions):
+        for n in (resolutions[:1] if args.smoke else resolutions):
             dx = ratio / n
-            scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if smoke else 8, 1 if smoke else 6))
+            scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if args.smoke else 8, 1 if args.smoke else 6))
             errors = result.amplitude / result.theory_amplitude - 1
             yield ({"depth_over_wavelength": ratio, "depth_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
                     "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
@@ -189,10 +192,13 @@ def pedal(smoke: bool, out: Path):
                     "provenance": provenance(dump_toml(scene.config))})
 
 
-def piston(smoke: bool, out: Path):
-    wavelength, steepness = 1.0, 0.05
-    for dx in ((0.02,) if smoke else _spacings((0.014, 0.01))):
-        depth = round(0.24 / dx) * dx  # h ≈ 0.24 m (kh ≈ 1.5), a whole number of spacings
+def _paddle_rows(paddle_type: str, kh: float, steepness: float, spacings, smoke: bool):
+    """Rows of a ``paddle_type`` tank (λ = 1 m, depth for ``kh``, H/λ = ``steepness``, damping beach one
+    wavelength long, 3.5 m long): the incident wave at 1-2 λ from the paddle, separated from the reflected one
+    over nine probes, against Biésel, at each spacing of ``spacings`` (m)."""
+    wavelength = 1.0
+    for dx in spacings:
+        depth = round(kh * wavelength / (2 * math.pi) / dx) * dx  # kh at λ's deep-water k, whole spacings
         probes = [round(wavelength * (1.0 + i / 8), 4) for i in range(9)]
         text = f"""
 [tank]
@@ -203,7 +209,7 @@ length = 3.5
 wavelength = {wavelength}
 amplitude = {0.5 * steepness * wavelength}
 [paddle]
-type = "piston"
+type = "{paddle_type}"
 [sph]
 dx = {dx}
 [run]
@@ -213,16 +219,27 @@ probes_x = {probes}
 fit_periods = {1 if smoke else 3}
 """
         scene, result, _, wall = _run(text)
-        omega = result.omega
-        k = float(dispersion_k(omega, depth, GRAVITY))
-        complex_amplitude = result.amplitude * np.exp(1j * result.phase)
-        split = separate_amplitudes(np.asarray(probes), complex_amplitude, k)
-        yield ({"dx": dx, "kh": k * depth, "H_over_dx": steepness * wavelength / dx,
+        k = float(dispersion_k(result.omega, depth, GRAVITY))
+        split = separate_amplitudes(np.asarray(probes), result.amplitude * np.exp(1j * result.phase), k)
+        yield ({"dx": dx, "paddle": paddle_type, "steepness": steepness, "kh": k * depth,
+                "H_over_dx": steepness * wavelength / dx,
                 "biesel_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
                 "incident_mm": 1e3 * abs(split.incident), "reflected_mm": 1e3 * abs(split.reflected),
                 "incident_error": float(abs(split.incident) / result.theory_amplitude - 1),
                 "probe_mean_error": float(result.mean_amplitude / result.theory_amplitude - 1),
                 **_cost(scene, result, wall), "provenance": provenance(dump_toml(scene.config))})
+
+
+def piston(args):
+    yield from _paddle_rows("piston", 1.5, 0.05, (0.02,) if args.smoke else args.dx or (0.014, 0.01), args.smoke)
+
+
+def paddle(args):
+    """Piston and flap (``--paddle``) at each ``--kh`` and ``--steepness`` (H/λ), at ``--dx`` (smoke: the
+    first flap case only, the piston's being the ``piston`` case's)."""
+    cases = [(p, kh, s) for p in args.paddle for kh in args.kh for s in args.steepness]
+    for paddle_type, kh, steepness in ([("flap", args.kh[0], args.steepness[0])] if args.smoke else cases):
+        yield from _paddle_rows(paddle_type, kh, steepness, (0.02,) if args.smoke else args.dx or (0.01,), args.smoke)
 
 
 def _rao_rows(study, base, wall):
@@ -243,76 +260,53 @@ def _rao_rows(study, base, wall):
                 "wall_s": round(wall, 1), "provenance": provenance(dump_toml(base))})
 
 
-def rao(smoke: bool, out: Path):
+def rao(args):
     """The rounded-bilge box (rao_rounded_box.toml) at λ = 1.05 m (λ/L = 3.5, between its heave peak and its
     pitch resonance), pedal point at the default RAO protocol, against bem2d's reference at the point's ω."""
     from fsiwave.rao import load_study, run_study
 
-    for dx in ((0.03,) if smoke else _spacings((0.02, 0.015))):
+    for dx in ((0.03,) if args.smoke else args.dx or (0.02, 0.015)):
         base = load_study(HERE / "rao_rounded_box.toml", overrides=[f"sph.dx={dx}", "sweep.wavelengths=[1.05]"]
-                          + (["sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+                          + (["sweep.run_periods=3", "sweep.fit_periods=1"] if args.smoke else []))
         start = time.perf_counter()
-        study = run_study(base, out / "raw" / f"rao_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}",
+        study = run_study(base, args.out / "raw" / f"rao_dx{round(1e3 * dx)}{'_smoke' if args.smoke else ''}",
                           method="pedal", progress=False)
         yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
-def third(smoke: bool, out: Path):
+def third(args):
     """The third hull (rao_third_hull.toml) at its three wavelengths, at the defaults."""
     from fsiwave.rao import load_study, run_study
 
-    for dx in ((0.03,) if smoke else _spacings((0.02,))):
+    for dx in ((0.03,) if args.smoke else args.dx or (0.02,)):
         base = load_study(HERE / "rao_third_hull.toml", overrides=[f"sph.dx={dx}"] + (
-            ["sweep.wavelengths=[1.2]", "sweep.run_periods=3", "sweep.fit_periods=1"] if smoke else []))
+            ["sweep.wavelengths=[1.2]", "sweep.run_periods=3", "sweep.fit_periods=1"] if args.smoke else []))
         start = time.perf_counter()
-        study = run_study(base, out / "raw" / f"third_dx{round(1e3 * dx)}{'_smoke' if smoke else ''}",
-                          method="pedal", workers=1 if smoke else 2, progress=False)
+        study = run_study(base, args.out / "raw" / f"third_dx{round(1e3 * dx)}{'_smoke' if args.smoke else ''}",
+                          method="pedal", workers=1 if args.smoke else 2, progress=False)
         yield from _rao_rows(study, base, time.perf_counter() - start)
 
 
 CASES = {"still": still, "box": box, "still3d": still3d, "box3d": box3d, "pedal": pedal, "piston": piston,
-         "rao": rao, "third": third}
+         "paddle": paddle, "rao": rao, "third": third}
 
 
-def _identity(row) -> tuple:
-    """What a result row is of (spacing, wave, depth), so that a rerun of it replaces it."""
-    return tuple(row.get(k) for k in ("dx", "wavelength", "depth_over_wavelength"))
+IDENTITY = ("dx", "wavelength", "depth_over_wavelength", "paddle", "kh", "steepness")
+"""What a result row is of, so that a rerun of it replaces it."""
 
 
-def _spacings(default: tuple) -> tuple:
-    """``--dx A,B`` on the command line, else ``default`` (m)."""
-    if "--dx" in sys.argv:
-        return tuple(float(v) for v in sys.argv[sys.argv.index("--dx") + 1].split(","))
-    return default
-
-
-def main(argv) -> int:
-    smoke = "--smoke" in argv
-    out = HERE / "results"
-    for option in ("--out", "--dx"):
-        if option in argv:
-            if option == "--out":
-                out = Path(argv[argv.index(option) + 1])
-            argv = argv[:argv.index(option)] + argv[argv.index(option) + 2:]
-    names = [a for a in argv if not a.startswith("--")]
-    names = list(CASES) if names == ["all"] else names
-    unknown = [n for n in names if n not in CASES]
-    if not names or unknown:
-        print(f"usage: run.py CASE [CASE ...] [--smoke] [--out DIR]; CASE in {', '.join(CASES)} or all"
-              + (f" (unknown: {', '.join(unknown)})" if unknown else ""), file=sys.stderr)
-        return 2
-    out.mkdir(parents=True, exist_ok=True)
-    for name in names:
-        path = out / f"{name}{'_smoke' if smoke else ''}.json"
-        rows = json.loads(path.read_text()) if path.exists() else []
-        for row in CASES[name](smoke, out):  # each row is written as soon as it is measured
-            rows = [r for r in rows if _identity(r) != _identity(row)] + [row]  # a rerun replaces its own rows
-            tmp = path.with_suffix(".json.tmp")
-            tmp.write_text(json.dumps(rows, indent=1))
-            tmp.replace(path)
-            print(name, {k: v for k, v in row.items() if k not in ("provenance", "summary", "settle")}, flush=True)
-    return 0
+def parse(argv) -> argparse.Namespace:
+    """The command line: the cases to run and the options of the paddle case."""
+    parser = runner.parser(__doc__.split("\n")[0], CASES, HERE / "results")
+    parser.add_argument("--paddle", type=lambda t: tuple(t.split(",")), default=("piston", "flap"),
+                        help="paddle case: piston,flap")
+    parser.add_argument("--kh", type=runner.numbers, default=(0.7, 1.5, 3.0), help="paddle case: depths as kh")
+    parser.add_argument("--steepness", type=runner.numbers, default=(0.05,), help="paddle case: wave steepness H/λ")
+    args = parser.parse_args(argv)
+    if not set(args.paddle) <= {"piston", "flap"}:
+        parser.error(f"--paddle: piston or flap, got {','.join(args.paddle)}")
+    return args
 
 
 if __name__ == "__main__":
-    raise SystemExit(main(sys.argv[1:]))
+    raise SystemExit(runner.main(CASES, parse(sys.argv[1:]), IDENTITY))
