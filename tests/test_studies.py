@@ -32,4 +32,4 @@ def test_a_study_runs_in_smoke_mode_and_stamps_its_results(study, tmp_path):
         assert rows, path
         for row in rows:
             stamp = row["provenance"]
-            assert stamp["version"] and stamp["commit"] and "[sph]" in stamp["config"], path
+            assert stamp["version"] and stamp["commit"] and stamp["config"].lstrip().startswith("["), path

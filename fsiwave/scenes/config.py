@@ -27,6 +27,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from fsiwave.errors import ConfigError
 from fsiwave.sph.params import SPHParams
 
@@ -617,19 +619,36 @@ def config_to_dict(config: Config) -> dict:
 
 
 def _toml_value(value) -> str:
-    if isinstance(value, bool):
+    if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        if not math.isfinite(value):
+            return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
         return repr(value)  # shortest round-tripping representation
     if isinstance(value, str):
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-    if isinstance(value, (list, tuple)):
+    if isinstance(value, (list, tuple, np.ndarray)):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     if isinstance(value, dict):
         return "{" + ", ".join(f"{k} = {_toml_value(v)}" for k, v in value.items()) + "}"
     raise TypeError(f"cannot write {value!r} as TOML")
+
+
+def tables_toml(**tables) -> str:
+    """TOML text with one ``[name]`` table per keyword: a dict of key -> number, string, bool or
+    list, or a dataclass instance (e.g. an :class:`~fsiwave.sph.SPHParams`), whose fields are written; keys
+    whose value is None are left out (TOML has no null). What a study that builds no scene is stamped with."""
+    lines = []
+    for name, table in tables.items():
+        if dataclasses.is_dataclass(table) and not isinstance(table, type):
+            table = {f.name: getattr(table, f.name) for f in dataclasses.fields(table)}
+        lines.append(f"[{name}]")
+        lines += [f"{key} = {_toml_value(value)}" for key, value in table.items() if value is not None]
+        lines.append("")
+    return "\n".join(lines)
 
 
 def dump_toml(config: Config, comments: bool = True) -> str:

@@ -44,7 +44,8 @@ def parser(description: str, cases: dict[str, Case], results: Path) -> argparse.
 
 def stamp(row: dict, config) -> dict:
     """``row`` with its ``provenance``: version, commit, machine and the resolved configuration ``config``
-    (a :class:`fsiwave.scenes.config.Config`, or TOML text for a study that builds no scene)."""
+    (a :class:`fsiwave.scenes.config.Config`, or TOML text for a study that builds no scene, e.g. from
+    :func:`fsiwave.scenes.config.tables_toml`)."""
     if not isinstance(config, str):
         from fsiwave.scenes.config import dump_toml
 
