@@ -120,7 +120,7 @@ def test_nothing_imports_the_experiments():
     """The studies in ``experiments/`` build on the library, never the other way round: no module and no test
     imports an experiment script or puts ``experiments/`` on ``sys.path``."""
     scripts = {path.stem for path in EXPERIMENTS.rglob("*.py")} - {"run"}
-    assert {"stability", "cli_options", "rao_box_sweep"} <= scripts  # the scan knows the scripts it guards
+    assert {"stability", "pedal_accuracy", "rao_rounded_box"} <= scripts  # the scan knows the scripts it guards
     offending = []
     for root in (PACKAGE, PACKAGE.parent / "tests"):
         for path in sorted(root.rglob("*.py")):
@@ -128,4 +128,22 @@ def test_nothing_imports_the_experiments():
                 offending.append(f"{path.relative_to(PACKAGE.parent)} puts experiments/ on sys.path")
             offending += [f"{path.relative_to(PACKAGE.parent)} imports {name}" for name in _imports(path)
                           if name.split(".")[0] in scripts or name.split(".")[0] == "experiments"]
+    assert not offending, "\n".join(offending)
+
+
+def test_a_study_imports_only_the_library_and_its_own_modules():
+    """Each ``experiments/<study>/`` is a folder of its own: what two studies share lives in the library, so no
+    study imports another study's module, and no experiment script sits outside a study folder."""
+    studies = sorted(p.parent for p in EXPERIMENTS.glob("*/run.py"))
+    assert len(studies) >= 5  # the scan knows the studies it guards
+    assert not sorted(p.name for p in EXPERIMENTS.glob("*.py")), "scripts outside a study folder"
+    owner = {path.stem: study.name for study in studies for path in study.glob("*.py") if path.stem != "run"}
+    offending = []
+    for study in studies:
+        for path in sorted(study.glob("*.py")):
+            tree = ast.parse(path.read_text())
+            names = [a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names]
+            names += [node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module]
+            offending += [f"{path.relative_to(EXPERIMENTS)} imports {name} of {owner[name.split('.')[0]]}/"
+                          for name in names if owner.get(name.split(".")[0], study.name) != study.name]
     assert not offending, "\n".join(offending)

@@ -235,11 +235,11 @@ def piston(args):
 
 
 def paddle(args):
-    """Piston and flap (``--paddle``) at each ``--kh`` and ``--steepness`` (H/λ), at ``--dx`` (smoke: the
-    first flap case only, the piston's being the ``piston`` case's)."""
+    """Piston and flap (``--paddle``) at each ``--kh`` and ``--steepness`` (H/λ), at ``--dx`` (smoke: a flap
+    at kh 1.5, dx = 30 mm; the ``piston`` case's smoke checks the piston)."""
     cases = [(p, kh, s) for p in args.paddle for kh in args.kh for s in args.steepness]
-    for paddle_type, kh, steepness in ([("flap", args.kh[0], args.steepness[0])] if args.smoke else cases):
-        yield from _paddle_rows(paddle_type, kh, steepness, (0.02,) if args.smoke else args.dx or (0.01,), args.smoke)
+    for paddle_type, kh, steepness in ([("flap", 1.5, 0.05)] if args.smoke else cases):
+        yield from _paddle_rows(paddle_type, kh, steepness, (0.03,) if args.smoke else args.dx or (0.01,), args.smoke)
 
 
 def _rao_rows(study, base, wall):

@@ -10,10 +10,12 @@ from fsiwave.rao.point import (RELAXATION_MIN_WIDTH, RELAXATION_RATE, RELAXED_MI
                                hull_length, hull_on_cell_faces, point_config, point_probes, relaxation_half_width,
                                relaxed_wavelengths, run_rao_point, warn_if_narrow_zone)
 from fsiwave.rao.reference import reference_points
-from fsiwave.rao.results import write_outputs
-from fsiwave.rao.study import StudyResult, load_study, run_study
+from fsiwave.rao.results import point_summary, reference_errors, window_raos, write_outputs
+from fsiwave.rao.study import StudyResult, load_study, reference_inputs, run_points, run_study
 
 __all__ = ["RELAXATION_MIN_WIDTH", "RELAXATION_RATE", "RELAXED_MIN_WAVELENGTHS", "analyse_point", "hull_length",
            "hull_on_cell_faces", "point_config", "relaxed_wavelengths",
            "point_probes", "relaxation_half_width", "run_rao_point", "warn_if_narrow_zone", "reference_points",
-           "write_outputs", "StudyResult", "load_study", "run_study"]
+           "write_outputs", "reference_errors", "point_summary", "window_raos",
+           "StudyResult", "load_study", "reference_inputs", "run_points",
+           "run_study"]

@@ -20,7 +20,7 @@ from fsiwave.rao.point import RELAXED_MIN_WAVELENGTHS, hull_length, point_config
 from fsiwave.rao.reference import reference_points
 from fsiwave.rao.results import write_outputs
 
-__all__ = ["StudyResult", "load_study", "run_study"]
+__all__ = ["StudyResult", "load_study", "run_study", "reference_inputs", "run_points"]
 
 
 @dataclass(frozen=True)
@@ -106,3 +106,50 @@ def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, rela
             print(f"no 3D linear reference: {exc}", file=sys.stderr)
     paths = write_outputs(out_dir, rows, reference, body_length)
     return StudyResult(rows=rows, reference=reference, paths=paths, body_length=body_length)
+
+
+def reference_inputs(base, method: str | None = None, relaxation: bool = True):
+    """The linear reference's inputs for the body of ``base`` (from :func:`load_study`), as :func:`run_study`
+    builds them from the first point of ``method`` (default ``sweep.method``): G moved to x = 0 (z = 0 in 3D);
+    2D: polygon (m), mass (kg/m), cog (m), inertia_pitch (kg·m²/m), dofs; 3D: mesh, mass (kg), cog, inertia
+    (kg·m²), dofs, springs. Returns (inputs, hull length along x in m)."""
+    from fsiwave.sweep import sweep_points
+
+    sizing = (RELAXED_MIN_WAVELENGTHS, hull_length(base)) if relaxation else (1,)
+    return _reference_inputs(base, sweep_points(base, method)[0], sizing)
+
+
+def run_points(base, out_dir, method=None, workers: int = 1, relaxation: bool = True, free_width=None,
+               reference: bool = True, progress: bool = False) -> StudyResult:
+    """The points of :func:`run_study` without its result files: each point run into ``out_dir`` (or read back
+    from it, as a rerun of :func:`run_study` does), with ``free_width`` (m) passed on to
+    :func:`~fsiwave.rao.point.run_rao_point` (a 3D tank's narrower body-free run), and the linear reference
+    at the points' own ω only (bem2d-pedal / bem2d in 2D, bem3d in 3D, the latter left out where Capytaine
+    is missing; none at all with ``reference`` False). ``paths`` of the result is empty."""
+    from fsiwave.sweep import run_sweep, sweep_points
+
+    points = sweep_points(base, method)
+    if workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {workers}")
+    sizing = (RELAXED_MIN_WAVELENGTHS, hull_length(base)) if relaxation else (1,)
+    for p in points:
+        point_config(base, p, *sizing)
+    inputs, body_length = _reference_inputs(base, points[0], sizing)
+    out_dir = Path(out_dir)
+    results = run_sweep(points, run_rao_point, out_dir,
+                        runner_args=(base, relaxation, out_dir / "records", free_width),
+                        workers=workers, progress=progress)
+    rows = [results[p.key] for p in points]
+    three_d = base.tank.dim == 3
+    groups = ((("pedal", "paddle"), "airy", "bem3d"),) if three_d else \
+        ((("pedal",), "deep", "bem2d-pedal"), (("paddle",), "airy", "bem2d"))
+    points_of_reference = []
+    for methods, incident, name in groups if reference else ():
+        omegas = sorted({r["omega"] for r in rows if r["method"] in methods})
+        if not omegas:
+            continue
+        try:
+            points_of_reference += reference_points(inputs, omegas, base.tank.depth, incident, name)
+        except ImportError as exc:
+            print(f"no 3D linear reference: {exc}", file=sys.stderr)
+    return StudyResult(rows=rows, reference=points_of_reference, paths={}, body_length=body_length)

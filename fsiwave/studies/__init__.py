@@ -3,7 +3,8 @@
 - :mod:`fsiwave.studies.hard_cases`: a tank scene run to its end (or its failure) with the figures of the
   stability table, and the slamming drop;
 - :mod:`fsiwave.studies.radiation`: forced heave or pitch of a 2D section, added mass and damping against bem2d;
-- :mod:`fsiwave.studies.heave_decay`: the linear heave free decay of a 2D box (bem2d coefficients).
+- :mod:`fsiwave.studies.heave_decay`: the linear heave free decay of a 2D box (bem2d coefficients);
+- :mod:`fsiwave.studies.bodies`: the 3D box scenes of the body studies (released level or tilted, heave decay).
 
 A study here may import the simulation, scenes, analysis and theory layers; nothing below imports it.
 """

@@ -16,17 +16,18 @@ from fsiwave.constants import GRAVITY, WATER_DENSITY
 __all__ = ["pedal_overrides", "miche_limit", "outside_domain", "run_tank", "slamming_drop", "breaking_diameter"]
 
 
-def pedal_overrides(depth, wavelength, steepness, dx, periods, ramp=2.0, fit=2.0, **extra) -> list[str]:
-    """``--set`` style overrides of a 2D pedal tank one ``wavelength`` long (m), ``depth`` (m), wave steepness
-    H/λ ``steepness``, spacing ``dx`` (m), ``periods`` run, ``ramp`` and ``fit`` periods, four probes spread
-    over the tank, one thread; ``extra`` adds or replaces keys."""
+def pedal_overrides(depth, wavelength, steepness, dx, periods, ramp=2.0, fit=2.0, wavelengths=1, **extra) -> list[str]:
+    """``--set`` style overrides of a 2D pedal tank ``wavelengths`` wavelengths long (``wavelength`` in m),
+    ``depth`` (m), wave steepness H/λ ``steepness``, spacing ``dx`` (m), ``periods`` run, ``ramp`` and ``fit``
+    periods, four probes per wavelength (at λ/8, 3λ/8, ...), one thread; ``extra`` adds or replaces keys, and
+    a value None (``ramp`` too) leaves that key at the library's default."""
     amplitude = 0.5 * steepness * wavelength
-    probes = [round(wavelength * f, 6) for f in (0.125, 0.375, 0.625, 0.875)]
-    items = {"tank.kind": '"pedal"', "tank.depth": depth, "tank.length": wavelength, "wave.wavelength": wavelength,
-             "wave.amplitude": amplitude, "wave.ramp_periods": ramp, "sph.dx": dx, "sph.threads": 1,
-             "run.periods": periods, "output.fit_periods": fit, "output.probes_x": str(probes)}
+    probes = [round(wavelength * (i + 0.5) / 4, 6) for i in range(4 * wavelengths)]
+    items = {"tank.kind": '"pedal"', "tank.depth": depth, "tank.length": wavelengths * wavelength,
+             "wave.wavelength": wavelength, "wave.amplitude": amplitude, "wave.ramp_periods": ramp, "sph.dx": dx,
+             "sph.threads": 1, "run.periods": periods, "output.fit_periods": fit, "output.probes_x": str(probes)}
     items.update(extra)
-    return [f"{k}={v}" for k, v in items.items()]
+    return [f"{k}={v}" for k, v in items.items() if v is not None]
 
 
 def miche_limit(depth: float, wavelength: float) -> float:
