@@ -10,8 +10,10 @@ Cases (each at two or three spacings, so that every figure comes with its trend)
 - ``still3d``, ``box3d``: the same in a periodic 3D tank 0.64 m long, 0.48 m across and 0.32 m deep, at
   dx = 32 and 20 mm, the box 0.32 x 0.2 x 0.2 m at draft 0.1 m (3 and 5 spacings over it), G 0.06 m above the
   keel, heave, roll and pitch free.
-- ``pedal``: the pedal tank (λ = 1 m, 2a/λ = 0.042, 8 periods fitted over the last 6) at h/λ = 0.1 (12 / 17 /
-  24 particles over the depth) and 0.15 (18 / 24 / 36), ten particles per wave height at the finest: every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
+- ``pedal``: the pedal tank (λ = 1 m, 8 periods fitted over the last 6) at h/λ = 0.1 (12 / 17 / 24 particles
+  over the depth) and 0.15 (18 / 24 / 36) with 2a/λ = 0.042, ten particles per wave height at the finest, and
+  at h/λ = 0.05 (9 / 12 / 17) with a = 2.5 mm (H/h = 0.1, 2.4 particles per wave height at the finest)
+  (``--depths`` picks some): every probe against the viscous pedal theory (target 3 %) and the probes' spread (2 %).
 - ``piston``: a piston tank at kh ≈ 1.5 (λ = 1 m, h ≈ 0.24 m, H/λ = 0.05, damping beach one wavelength long,
   dx = 14 and 10 mm): the incident wave at 1-2 λ from the paddle, separated from the reflected one over nine
   probes, against Biésel (target 3 %).
@@ -177,9 +179,14 @@ fit_periods = {fit}
 
 
 def pedal(args):
-    amplitude = 0.021  # 2a/λ = 0.042: ten particles per wave height at 24 and 36 particles over the depth
-    # particles over the depth: a whole number of spacings over the depth and over the 1 m tank
-    for ratio, resolutions in ((0.1, (12, 17, 24)), (0.15, (18, 24, 36))):
+    # 2a/λ = 0.042 at h/λ = 0.1 and 0.15: ten particles per wave height at 24 and 36 particles over the depth.
+    # At h/λ = 0.05 that wave would be at the breaking limit; a = 2.5 mm (H/h = 0.1) keeps it weakly nonlinear
+    # (Ursell number H λ²/h³ = 40), and ten particles per wave height would take 400 over the depth.
+    # Particles over the depth: a whole number of spacings over the depth and over the 1 m tank.
+    for ratio, amplitude, resolutions in ((0.05, 0.0025, (9, 12, 17)), (0.1, 0.021, (12, 17, 24)),
+                                          (0.15, 0.021, (18, 24, 36))):
+        if args.depths and ratio not in args.depths:
+            continue
         for n in (resolutions[:1] if args.smoke else resolutions):
             dx = ratio / n
             scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if args.smoke else 8, 1 if args.smoke else 6))
@@ -302,6 +309,7 @@ def parse(argv) -> argparse.Namespace:
                         help="paddle case: piston,flap")
     parser.add_argument("--kh", type=runner.numbers, default=(0.7, 1.5, 3.0), help="paddle case: depths as kh")
     parser.add_argument("--steepness", type=runner.numbers, default=(0.05,), help="paddle case: wave steepness H/λ")
+    parser.add_argument("--depths", type=runner.numbers, help="pedal case: only these depths h/λ (0.05, 0.1, 0.15)")
     args = parser.parse_args(argv)
     if not set(args.paddle) <= {"piston", "flap"}:
         parser.error(f"--paddle: piston or flap, got {','.join(args.paddle)}")
