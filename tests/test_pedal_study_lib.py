@@ -97,3 +97,17 @@ def test_surface_profile_samples_the_whole_tank_at_cell_centres():
     np.testing.assert_allclose(surface.x, 0.125 + 0.25 * np.arange(8))
     np.testing.assert_allclose(surface.eta, 0.01 * np.cos(math.pi * surface.x))
     assert surface.t == 1.5
+
+
+def test_depth_cases_pick_the_depths_asked_for_at_their_own_or_the_given_spacing():
+    import argparse
+
+    from fsiwave.studies.pedal_tank import depth_cases
+
+    depths = {0.05: 5, 0.1: 10}
+    args = argparse.Namespace(smoke=False, dx=None, depths=None)
+    assert depth_cases(args, depths) == [(0.05, 0.01), (0.1, 0.01)]
+    args.depths, args.dx = (0.1,), (0.02, 0.01)
+    assert depth_cases(args, depths) == [(0.1, 0.02), (0.1, 0.01)]
+    args.smoke = True
+    assert depth_cases(args, depths) == [(0.1, 0.025)]

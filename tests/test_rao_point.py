@@ -249,7 +249,7 @@ def test_rao_command_bad_input_exits_2_naming_the_key(tmp_path, capsys):
     assert not (tmp_path / "o" / "rao.csv").exists()
 
 
-def _fake_point(point, base=None, relaxation=True, records_dir=None):
+def _fake_point(point, base=None, relaxation=True, records_dir=None, free_width=None):
     """Stand-in for a tank run: a row with every column, from the point's request alone."""
     lam = point.wavelength
     omega = math.sqrt(9.81 * 2 * math.pi / lam)

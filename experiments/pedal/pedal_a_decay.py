@@ -41,13 +41,8 @@ def run(args):
         yield row
 
 
-def _short(commit: str) -> str:
-    """A commit as its first 12 digits, with its ``+dirty`` mark."""
-    return commit[:12] + ("+dirty" if commit.endswith("+dirty") else "")
-
-
 def _figure(row: dict, path) -> None:
-    """The amplitude along the tank against the theory, the commit in the title."""
+    """The amplitude along the tank against the theory, stamped with the commit."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -60,10 +55,7 @@ def _figure(row: dict, path) -> None:
     ax.set_ylim(0, 1.5 * max(max(row["probes_mm"]), row["theory_mm"]))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("amplitude (mm)")
-    ax.set_title(f"pedal tank of {row['wavelengths']} wavelengths, h/dx = {row['depth_over_dx']:g}\n"
-                 f"fsiwave {stamp['version']}, {_short(stamp['commit'])}", fontsize=9)
+    ax.set_title(f"pedal tank of {row['wavelengths']} wavelengths, h/dx = {row['depth_over_dx']:g}", fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90, metadata={"Comment": f"fsiwave {stamp['version']} commit {stamp['commit']}"})
-    plt.close(fig)
+    runner.save_figure(fig, path, stamp)

@@ -21,7 +21,7 @@ import numpy as np
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
 from fsiwave.studies import runner
-from fsiwave.studies.pedal_tank import SurfaceProfile, amplitude_figures, run_cost, tank_overrides
+from fsiwave.studies.pedal_tank import depth_cases, SurfaceProfile, amplitude_figures, run_cost, tank_overrides
 
 DEPTHS = {0.025: 4, 0.05: 6, 0.1: 6, 0.15: 6}
 """Particles over the depth at each h/λ."""
@@ -29,13 +29,8 @@ DEPTHS = {0.025: 4, 0.05: 6, 0.1: 6, 0.15: 6}
 
 def run(args):
     """One row per depth."""
-    depths = getattr(args, "depths", None)
-    if args.smoke:
-        cases, periods, fit = [(0.1, 0.1 / 4)], 1.0, 1.0
-    else:
-        cases = [(ratio, dx) for ratio, n in DEPTHS.items() if depths is None or ratio in depths
-                 for dx in args.dx or [ratio / n]]
-        periods, fit = 8.0, 4.0
+    cases = depth_cases(args, DEPTHS)
+    periods, fit = (1.0, 1.0) if args.smoke else (8.0, 4.0)
     for ratio, dx in cases:
         scene = build_scene(load_config(overrides=tank_overrides(ratio, dx, periods, fit, settle=not args.smoke)))
         surface = SurfaceProfile()

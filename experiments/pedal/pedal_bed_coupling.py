@@ -23,7 +23,7 @@ from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.pedal import steady_wave_particles
 from fsiwave.simulation import Simulation
 from fsiwave.studies import runner
-from fsiwave.studies.pedal_tank import amplitude_figures, run_cost, tank_overrides
+from fsiwave.studies.pedal_tank import depth_cases, amplitude_figures, run_cost, tank_overrides
 from fsiwave.theory import pedal_response
 
 DEPTHS = {0.05: 6, 0.10: 8, 0.15: 12}
@@ -54,13 +54,8 @@ def variant_scene(overrides, variant: str):
 
 def run(args):
     """One row per depth and variant."""
-    depths = getattr(args, "depths", None)
-    if args.smoke:
-        cases, periods, fit = [(0.1, 0.1 / 4)], 1.0, 1.0
-    else:
-        cases = [(ratio, dx) for ratio, n in DEPTHS.items() if depths is None or ratio in depths
-                 for dx in args.dx or [ratio / n]]
-        periods, fit = 6.0, 4.0
+    cases = depth_cases(args, DEPTHS)
+    periods, fit = (1.0, 1.0) if args.smoke else (6.0, 4.0)
     for ratio, dx in cases:
         overrides = tank_overrides(ratio, dx, periods, fit, settle=not args.smoke)
         for variant in VARIANTS:

@@ -66,13 +66,8 @@ def run(args):
         yield row
 
 
-def _short(commit: str) -> str:
-    """A commit as its first 12 digits, with its ``+dirty`` mark."""
-    return commit[:12] + ("+dirty" if commit.endswith("+dirty") else "")
-
-
 def _figure(row: dict, depth: float, norm: float, scale: float, path) -> None:
-    """|u|, |v| through the depth against the theories (velocities over a ω, m/s), the commit in the title."""
+    """|u|, |v| through the depth against the theories (velocities over a ω, m/s), stamped with the commit."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -91,10 +86,7 @@ def _figure(row: dict, depth: float, norm: float, scale: float, path) -> None:
     ax.plot(np.asarray(row["v_theory"]) / norm, y, ":", label="pedal theory |v|")
     ax.set_xlabel("velocity amplitude / (a ω)")
     ax.set_ylabel("y / h")
-    ax.set_title(f"h/λ = {row['depth_over_wavelength']:g}, h/dx = {row['depth_over_dx']:g}\n"
-                 f"fsiwave {stamp['version']}, {_short(stamp['commit'])}", fontsize=9)
+    ax.set_title(f"h/λ = {row['depth_over_wavelength']:g}, h/dx = {row['depth_over_dx']:g}", fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90, metadata={"Comment": f"fsiwave {stamp['version']} commit {stamp['commit']}"})
-    plt.close(fig)
+    runner.save_figure(fig, path, stamp)

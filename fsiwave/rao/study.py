@@ -67,15 +67,9 @@ def _reference_inputs(base, first_point, sizing):
     return inputs, float(np.ptp(inputs["polygon"][:, 0]))
 
 
-def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, relaxation: bool = True,
-              progress: bool = True) -> StudyResult:
-    """Run the sweep of ``base`` (from :func:`load_study`) into the folder ``out_dir``.
-
-    ``method``: pedal, paddle or both (default ``sweep.method``); ``workers``: local processes;
-    ``scheduler``: address of a running Dask scheduler; ``relaxation``: the pedal tank's relaxation zone.
-    Every point's scene is checked before any run starts. Raises ConfigError naming a key, ValueError for
-    ``workers`` below 1.
-    """
+def _points(base, out_dir, method, workers, scheduler, relaxation, free_width, progress):
+    """Check every point's scene, then run (or read back) the points into ``out_dir``: (rows, the reference's
+    inputs, hull length m)."""
     from fsiwave.sweep import run_sweep, sweep_points
 
     points = sweep_points(base, method)
@@ -87,24 +81,46 @@ def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, rela
     inputs, body_length = _reference_inputs(base, points[0], sizing)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    results = run_sweep(points, run_rao_point, out_dir, runner_args=(base, relaxation, out_dir / "records"),
+    results = run_sweep(points, run_rao_point, out_dir,
+                        runner_args=(base, relaxation, out_dir / "records", free_width),
                         workers=workers, scheduler=scheduler, progress=progress)
-    rows = [results[p.key] for p in points]
-    reference = []
+    return [results[p.key] for p in points], inputs, body_length
+
+
+def _reference(base, rows, inputs, dense: bool) -> list:
+    """The linear reference of the points ``rows``: 2D, each wavemaker against its own incident wave
+    (bem2d-pedal: deep-water profile, bem2d: Airy); 3D, one Airy-wave reference (bem3d, left out where the
+    optional Capytaine is missing). At the points' ω, and with ``dense`` on a grid around them as well (for
+    the curves)."""
     three_d = base.tank.dim == 3
-    # 2D: each wavemaker against its own incident wave; 3D: one Airy-wave reference (Capytaine, optional).
     groups = ((("pedal", "paddle"), "airy", "bem3d"),) if three_d else \
         ((("pedal",), "deep", "bem2d-pedal"), (("paddle",), "airy", "bem2d"))
+    reference = []
     for methods, incident, name in groups:
-        omegas = sorted(r["omega"] for r in rows if r["method"] in methods)
+        omegas = sorted({r["omega"] for r in rows if r["method"] in methods})
         if not omegas:
             continue
-        dense = np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 8 if three_d else 25)  # a 3D solve costs more
+        if dense:  # a 3D solve costs more
+            omegas = np.union1d(np.geomspace(min(omegas) * 0.9, max(omegas) * 1.1, 8 if three_d else 25), omegas)
         try:
-            reference += reference_points(inputs, np.union1d(dense, omegas), base.tank.depth, incident, name)
+            reference += reference_points(inputs, omegas, base.tank.depth, incident, name)
         except ImportError as exc:  # Capytaine is an optional extra: the SPH points stand without it
             print(f"no 3D linear reference: {exc}", file=sys.stderr)
-    paths = write_outputs(out_dir, rows, reference, body_length)
+    return reference
+
+
+def run_study(base, out_dir, method=None, workers: int = 1, scheduler=None, relaxation: bool = True,
+              progress: bool = True) -> StudyResult:
+    """Run the sweep of ``base`` (from :func:`load_study`) into the folder ``out_dir``.
+
+    ``method``: pedal, paddle or both (default ``sweep.method``); ``workers``: local processes;
+    ``scheduler``: address of a running Dask scheduler; ``relaxation``: the pedal tank's relaxation zone.
+    Every point's scene is checked before any run starts. Raises ConfigError naming a key, ValueError for
+    ``workers`` below 1.
+    """
+    rows, inputs, body_length = _points(base, out_dir, method, workers, scheduler, relaxation, None, progress)
+    reference = _reference(base, rows, inputs, dense=True)
+    paths = write_outputs(Path(out_dir), rows, reference, body_length)
     return StudyResult(rows=rows, reference=reference, paths=paths, body_length=body_length)
 
 
@@ -124,32 +140,7 @@ def run_points(base, out_dir, method=None, workers: int = 1, relaxation: bool = 
     """The points of :func:`run_study` without its result files: each point run into ``out_dir`` (or read back
     from it, as a rerun of :func:`run_study` does), with ``free_width`` (m) passed on to
     :func:`~fsiwave.rao.point.run_rao_point` (a 3D tank's narrower body-free run), and the linear reference
-    at the points' own ω only (bem2d-pedal / bem2d in 2D, bem3d in 3D, the latter left out where Capytaine
-    is missing; none at all with ``reference`` False). ``paths`` of the result is empty."""
-    from fsiwave.sweep import run_sweep, sweep_points
-
-    points = sweep_points(base, method)
-    if workers < 1:
-        raise ValueError(f"--workers: must be >= 1, got {workers}")
-    sizing = (RELAXED_MIN_WAVELENGTHS, hull_length(base)) if relaxation else (1,)
-    for p in points:
-        point_config(base, p, *sizing)
-    inputs, body_length = _reference_inputs(base, points[0], sizing)
-    out_dir = Path(out_dir)
-    results = run_sweep(points, run_rao_point, out_dir,
-                        runner_args=(base, relaxation, out_dir / "records", free_width),
-                        workers=workers, progress=progress)
-    rows = [results[p.key] for p in points]
-    three_d = base.tank.dim == 3
-    groups = ((("pedal", "paddle"), "airy", "bem3d"),) if three_d else \
-        ((("pedal",), "deep", "bem2d-pedal"), (("paddle",), "airy", "bem2d"))
-    points_of_reference = []
-    for methods, incident, name in groups if reference else ():
-        omegas = sorted({r["omega"] for r in rows if r["method"] in methods})
-        if not omegas:
-            continue
-        try:
-            points_of_reference += reference_points(inputs, omegas, base.tank.depth, incident, name)
-        except ImportError as exc:
-            print(f"no 3D linear reference: {exc}", file=sys.stderr)
+    at the points' own ω only (none at all with ``reference`` False). ``paths`` of the result is empty."""
+    rows, inputs, body_length = _points(base, out_dir, method, workers, None, relaxation, free_width, progress)
+    points_of_reference = _reference(base, rows, inputs, dense=False) if reference else []
     return StudyResult(rows=rows, reference=points_of_reference, paths={}, body_length=body_length)

@@ -7,7 +7,7 @@ import numpy as np
 
 from fsiwave.studies.hard_cases import pedal_overrides
 
-__all__ = ["tank_overrides", "run_cost", "amplitude_figures", "SurfaceProfile"]
+__all__ = ["tank_overrides", "run_cost", "amplitude_figures", "SurfaceProfile", "depth_cases"]
 
 
 def tank_overrides(depth_over_wavelength: float, dx: float, periods: float, fit: float, steepness: float = 0.01,
@@ -65,3 +65,14 @@ class SurfaceProfile:
         self.x = (np.arange(self.n) + 0.5) * length / self.n
         self.eta = np.asarray(sim.solver.surface_elevation(self.x), dtype=float)
         self.t = float(t)
+
+
+def depth_cases(args, depths: dict, smoke_dx: float = 0.1 / 4) -> list:
+    """The (h/λ, dx m) runs of a study that scans ``depths`` ({h/λ: spacings over the depth}): those of
+    ``args.depths`` (all when None), each at ``args.dx`` or its own spacing; in smoke mode one run at h/λ = 0.1
+    and ``smoke_dx``."""
+    if args.smoke:
+        return [(0.1, smoke_dx)]
+    chosen = getattr(args, "depths", None)
+    return [(ratio, dx) for ratio, n in depths.items() if chosen is None or ratio in chosen
+            for dx in args.dx or [ratio / n]]
