@@ -160,7 +160,9 @@ dofs = ["heave", "roll", "pitch"]
                               (0.032,) if args.smoke else args.dx or (0.032, 0.02), 0.1)
 
 
-def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float) -> str:
+def _pedal_tank(depth: float, dx: float, amplitude: float, periods: float, fit: float, smoke: bool = False) -> str:
+    """The pedal tank of ``depth`` (m) at spacing ``dx`` (m), wave ``amplitude`` (m), ``periods`` run and the last
+    ``fit`` fitted; ``smoke``: unsettled."""
     return f"""
 [tank]
 depth = {depth}
@@ -170,6 +172,7 @@ wavelength = 1.0
 amplitude = {amplitude}
 [sph]
 dx = {dx:.8g}
+{"settle = false" if smoke else ""}
 [run]
 periods = {periods}
 [output]
@@ -187,9 +190,12 @@ def pedal(args):
                                           (0.15, 0.021, (18, 24, 36))):
         if args.depths and ratio not in args.depths:
             continue
-        for n in (resolutions[:1] if args.smoke else resolutions):
+        if args.smoke and ratio != 0.1:
+            continue
+        for n in ((6,) if args.smoke else resolutions):
             dx = ratio / n
-            scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if args.smoke else 8, 1 if args.smoke else 6))
+            scene, result, _, wall = _run(_pedal_tank(ratio, dx, amplitude, 2 if args.smoke else 8, 1 if args.smoke else 6,
+                                                      args.smoke))
             errors = result.amplitude / result.theory_amplitude - 1
             yield ({"depth_over_wavelength": ratio, "depth_over_dx": n, "dx": dx, "H_over_dx": 2 * amplitude / dx,
                     "theory_mm": 1e3 * result.theory_amplitude, "probes_mm": (1e3 * result.amplitude).tolist(),
@@ -219,6 +225,7 @@ amplitude = {0.5 * steepness * wavelength}
 type = "{paddle_type}"
 [sph]
 dx = {dx}
+{"settle = false" if smoke else ""}
 [run]
 periods = {4 if smoke else 11}
 [output]
