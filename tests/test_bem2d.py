@@ -208,7 +208,7 @@ def test_haskind_newman_relation_links_diffraction_and_radiation(box_sweep):
     depth = BOX["depth"]
     c_g = 0.5 * box_sweep.omega / k * (1 + 2 * k * depth / np.sinh(2 * k * depth))
     # kB <= 4 here; at kB = 8 (k = 20) the misfit is 0.04 / 1.7 / 3.0 % (surge/heave/pitch) at these
-    # 80 panels per wavelength and shrinks about 3x per halving of the panels (experiments/bem2d_validation.py)
+    # 80 panels per wavelength and shrinks about 3x per halving of the panels (experiments/theory/bem2d_validation.py)
     short = k <= 10.0
     for i in range(3):
         from_force = np.abs(box_sweep.exciting_force[short, i]) ** 2 / (2 * RHO * G * c_g[short])

@@ -1,6 +1,6 @@
 """The 3D linear reference (Capytaine: the ``[bem]`` extra, also in ``[test]``) against independent references: the
 closed-form hydrostatic stiffness of a box, the long-wave limit of a free hull, and the caller's frequency
-order (the comparison of a long prism with the 2D section solver is experiments/bem3d_reference.py).
+order (the comparison of a long prism with the 2D section solver is experiments/theory/bem3d_reference.py).
 Skipped when Capytaine is not installed."""
 
 import math

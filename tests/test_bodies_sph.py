@@ -1,4 +1,4 @@
-"""Bodies coupled to the SPH solver on reduced 2D still-water tanks (full versions: experiments/body_*.py).
+"""Bodies coupled to the SPH solver on reduced 2D still-water tanks (full versions: experiments/bodies/).
 
 References: a body released at its equilibrium stays there (hydrostatic balance);
 a fixed submerged body feels the time-averaged vertical force ρ g V (Archimedes);
@@ -24,7 +24,7 @@ DX = 0.02
 def test_archimedes_on_a_fixed_submerged_box():
     """At h = 2 dx and dx = 0.01 m (box 20 x 10 spacings, thicker than two kernel supports). At dx = 0.02 m the
     box is 5 spacings thick: at h = 2 dx its inner particles see the fluid on both sides (+8 %), at
-    h = 1.3 dx the collapsing lattice gives +1.5 % (experiments/body_archimedes.py, docs/bodies.md)."""
+    h = 1.3 dx the collapsing lattice gives +1.5 % (experiments/bodies/body_archimedes.py, docs/bodies.md)."""
     breadth, height = 0.2, 0.1
     poly = box_polygon(breadth, height) - np.array([0.0, height / 2])
     particles, params, body = submerged_tank(poly, centre=(0.6, -0.15), dx=0.01, length=1.2, depth=0.3)
@@ -54,7 +54,7 @@ def test_heave_free_decay_period_matches_linear_theory():
     """A box released 20 % too deep (h = 2 dx, dx = 0.02 m, 6 m tank so that the start-up waves do not come
     back round the periodic tank during the first cycle and a half): the zero crossings give the damped
     period of the linear heave equation with bem2d's added mass and damping within 5 % (measured −0.8 %),
-    and the motion decays (experiments/body_heave_decay.py)."""
+    and the motion decays (experiments/bodies/body_heave_decay.py)."""
     from fsiwave.analysis.harmonics import zero_crossing_period
     from fsiwave.studies.heave_decay import heave_decay_estimate
 
@@ -89,7 +89,7 @@ def test_3d_lattice_box_held_at_its_draft_carries_its_weight(tmp_path):
     """3D box 0.32 x 0.2 x 0.2 m at its 0.1 m draft, held, dx = 0.02 m, h = 2 dx: over the first steps the
     pairwise fluid force is the weight (0.996 measured). The lattice hull particles have the volume dx^3
     their mass assumes (a dart-thrown surface sampling carries 0.956 of the weight here, 0.93 after settling in
-    experiments/body_equilibrium_3d.py; docs/bodies.md)."""
+    experiments/bodies/body_equilibrium_3d.py; docs/bodies.md)."""
     from fsiwave.bodies.hullforms import box_mesh
     from fsiwave.scenes import build_scene, load_config
     from fsiwave.sph import Solver

@@ -1,4 +1,4 @@
-"""Hard cases at reduced size (full sizes: ``experiments/stability.py``, table in docs/stability.md).
+"""Hard cases at reduced size (full sizes: ``experiments/sph/stability.py``, table in docs/stability.md).
 
 Each case must run to its end (or, past breaking, may stop with the solver's diagnosis naming the step
 and time); every particle must stay inside the solver box and none leak through the bed; the fluid

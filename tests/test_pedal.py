@@ -136,7 +136,7 @@ def test_reduced_pedal_tank_matches_linear_theory():
     η/y_b = 1 / (cosh kh (1 − ω₀²/ω²)) is then only weakly sensitive to how well the coarse SPH tank
     reproduces the free-wave dispersion (δη/η ≈ 2 δω₀/ω₀ · (ω₀²/ω²)/(1 − ω₀²/ω²) ≈ 0.33 δω₀/ω₀), while at
     ω̄ = 1 (the deep-water design) the same dispersion error is amplified 2.5 times (docs/tank.md). At
-    h_sml = 1.3 dx the free wave runs 8 % fast at this resolution (experiments/sph_dispersion.py), worth
+    h_sml = 1.3 dx the free wave runs 8 % fast at this resolution (experiments/pedal/sph_dispersion.py), worth
     0.33 × 8 % ≈ 3 %, and the under-resolved bottom layer passes on little of the viscous theory's
     Stokes-layer effect (docs/tank.md, "Bed coupling"). Measured at the defaults: −2.3 %, probe spread 0.5 %;
     the 5 % and 2 % tolerances hold that with room for the coarse tank's noise, and the spread's excludes

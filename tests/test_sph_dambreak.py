@@ -1,4 +1,4 @@
-"""Coarse dam break against Martin & Moyce (1952); the full convergence study is experiments/dam_break.py."""
+"""Coarse dam break against Martin & Moyce (1952); the full convergence study is experiments/sph/dam_break.py."""
 
 import numpy as np
 
