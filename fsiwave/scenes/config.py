@@ -484,7 +484,7 @@ def validate(config: Config, sweep_base: bool = False) -> Config:
     (``sph.dx = 0``) is derived first (:func:`fsiwave.scenes.resolution.derived_spacing`): the config
     returned then holds it. ``sweep_base``:
     the scene is the base of an RAO sweep, whose every point sets its own tank kind and length, wave,
-    body position, probes and run length (``fsiwave.commands.rao.point_config``); the rules that tie
+    body position, probes and run length (``fsiwave.rao.point.point_config``); the rules that tie
     those keys together are then left to each point's own validation, and the rest are checked here.
     """
     _choices(config)
