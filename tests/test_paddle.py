@@ -172,34 +172,23 @@ def _reduced_run(paddle, *extra):
 
 
 def test_reduced_tank_piston_and_flap_make_the_biesel_wave():
-    """λ/dx = 40, h/dx = 10, H/dx = 2, kh = 1.57, h_sml = 2 dx (the paddle tanks' setting, docs/paddle.md: at
-    the library default 1.3 dx the fluid lattice collapses during the run and the flap/piston ratio below moved
-    from 0.971 to 0.918 with a one-step difference in the start). A piston and a flap asked for the same wave
+    """λ/dx = 40, h/dx = 10, H/dx = 2, kh = 1.57, at the defaults. A piston and a flap asked for the same wave
     move with strokes that differ by the ratio of their Biésel transfer functions (about 1.7) and must make the
     same wave: their amplitudes, which the scheme's numerical decay lowers alike, agree to 3 % on average over
-    0.3-1.2 λ (measured 1.009; the average removes the λ/2 pattern of the small wave reflected by the damping
-    zone). The absolute amplitude 0.3-0.5 λ from the paddle, past the evanescent field, must be within 10 % of
-    Biésel: at two particles per wave height the wave is 6 % low there (0.941 / 0.943), and the deficit shrinks
-    with resolution (docs/paddle.md: 2-3 % at ten particles per wave height); a wrong stroke (e.g. S for S/2)
-    fails by far."""
-    scene_p, piston = _reduced_run("piston", "sph.h_factor=2.0")
-    scene_f, flap = _reduced_run("flap", "sph.h_factor=2.0")
+    0.3-1.2 λ (the average removes the λ/2 pattern of the small wave reflected by the damping zone). The
+    amplitude 0.3-0.5 λ from the paddle, past the evanescent field, must be within 10 % of Biésel, which a
+    paddle making 0.8 of Biésel's wave (or a stroke taken as S/2 for S) fails, and the wave must not lose
+    more than 10 % over 0.3-1.2 λ."""
+    scene_p, piston = _reduced_run("piston")
+    scene_f, flap = _reduced_run("flap")
     assert scene_f.info["stroke"] / scene_p.info["stroke"] == pytest.approx(
         scene_p.info["height_to_stroke"] / scene_f.info["height_to_stroke"], rel=1e-12)
     assert scene_f.info["stroke"] > 1.5 * scene_p.info["stroke"]
     assert np.mean(flap.amplitude) / np.mean(piston.amplitude) == pytest.approx(1.0, abs=0.03)
     near = (piston.probes_x >= 0.3) & (piston.probes_x <= 0.5)
-    for result in (piston, flap):
-        assert np.mean(result.amplitude[near]) == pytest.approx(0.025, rel=0.10)
-        assert np.all(np.isfinite(result.amplitude))
-
-
-def test_reduced_tank_at_h_2dx_makes_the_biesel_wave_more_closely():
-    """The same reduced tank at h = 2 dx (the smoothing length recommended for paddle tanks, docs/paddle.md):
-    the wave 0.3-0.5 λ from the paddle measured 0.94 of Biésel for both paddles (0.86 at 1.3 dx), and
-    within 10 % is required; the decay along 0.3-1.2 λ stays under 10 % (measured 5-6 %)."""
-    for paddle in ("piston", "flap"):
-        scene, result = _reduced_run(paddle, "sph.h_factor=2.0")
-        near = (result.probes_x >= 0.3) & (result.probes_x <= 0.5)
-        assert np.mean(result.amplitude[near]) == pytest.approx(scene.theory_amplitude, rel=0.10)
+    for scene, result in ((scene_p, piston), (scene_f, flap)):
+        biesel = scene.theory_amplitude
+        assert np.mean(result.amplitude[near]) == pytest.approx(biesel, rel=0.10)
+        for wrong in (0.8 * biesel, 0.5 * biesel):  # the wrong answers the tolerance excludes
+            assert wrong != pytest.approx(biesel, rel=0.10)
         assert result.amplitude[-1] > 0.9 * result.amplitude[0]
