@@ -16,6 +16,7 @@ import numpy as np
 
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
+from fsiwave.analysis.stamped_figure import save_figure
 from fsiwave.studies import runner
 from fsiwave.studies.pedal_tank import amplitude_figures, run_cost, tank_overrides
 
@@ -58,4 +59,4 @@ def _figure(row: dict, path) -> None:
     ax.set_title(f"pedal tank of {row['wavelengths']} wavelengths, h/dx = {row['depth_over_dx']:g}", fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    runner.save_figure(fig, path, stamp)
+    save_figure(fig, path, stamp)

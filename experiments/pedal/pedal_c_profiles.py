@@ -18,6 +18,7 @@ import numpy as np
 from fsiwave.analysis.pedal_waves import velocity_amplitudes
 from fsiwave.scenes import build_scene, load_config
 from fsiwave.simulation import Simulation
+from fsiwave.analysis.stamped_figure import save_figure
 from fsiwave.studies import runner
 from fsiwave.studies.pedal_tank import amplitude_figures, run_cost, tank_overrides
 
@@ -89,4 +90,4 @@ def _figure(row: dict, depth: float, norm: float, scale: float, path) -> None:
     ax.set_title(f"h/λ = {row['depth_over_wavelength']:g}, h/dx = {row['depth_over_dx']:g}", fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    runner.save_figure(fig, path, stamp)
+    save_figure(fig, path, stamp)

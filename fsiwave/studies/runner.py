@@ -16,7 +16,7 @@ from typing import Callable, Iterable, Iterator
 
 from fsiwave.io.provenance import provenance
 
-__all__ = ["numbers", "parser", "stamp", "save_figure", "main"]
+__all__ = ["numbers", "parser", "stamp", "main"]
 
 Case = Callable[[argparse.Namespace], Iterator[dict]]
 
@@ -51,23 +51,6 @@ def stamp(row: dict, config) -> dict:
 
         config = dump_toml(config)
     return {**row, "provenance": provenance(config)}
-
-
-def save_figure(fig, path: Path, provenance: dict, dpi: int = 90) -> Path:
-    """Save the matplotlib figure ``fig`` as ``path`` (PNG) stamped with what made it: the version and the
-    commit (its first 12 digits) in a corner of the figure, the full ``provenance`` commit in the file's
-    metadata; closes the figure and returns ``path``."""
-    import matplotlib.pyplot as plt
-
-    commit = provenance["commit"]
-    short = commit[:12] + ("+dirty" if commit.endswith("+dirty") else "")
-    fig.text(0.995, 0.005, f"fsiwave {provenance['version']}, {short}", ha="right", va="bottom", fontsize=6,
-             color="0.4")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi, metadata={"Comment": f"fsiwave {provenance['version']} commit {commit}"})
-    plt.close(fig)
-    return path
 
 
 def _write(path: Path, rows: list) -> None:
