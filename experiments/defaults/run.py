@@ -50,6 +50,7 @@ from fsiwave.scenes import build_scene, load_config
 from fsiwave.scenes.config import dump_toml
 from fsiwave.simulation import Simulation
 from fsiwave.studies import runner
+from fsiwave.studies.paddle_tank import whole_spacing_depth
 from fsiwave.theory import dispersion_k
 
 HERE = Path(__file__).resolve().parent
@@ -211,7 +212,7 @@ def _paddle_rows(paddle_type: str, kh: float, steepness: float, spacings, smoke:
     over nine probes, against Biésel, at each spacing of ``spacings`` (m)."""
     wavelength = 1.0
     for dx in spacings:
-        depth = round(kh * wavelength / (2 * math.pi) / dx) * dx  # kh at λ's deep-water k, whole spacings
+        depth = whole_spacing_depth(kh, wavelength, dx)  # kh at λ's deep-water k
         probes = [round(wavelength * (1.0 + i / 8), 4) for i in range(9)]
         text = f"""
 [tank]
